@@ -1,0 +1,8 @@
+add_library(povtrace_lexer STATIC
+  source.cpp
+  diagnostic.cpp
+  keyword.cpp
+  token.cpp
+  lexer.cpp
+)
+target_include_directories(povtrace_lexer PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,7 @@
+add_library(povtrace_parser STATIC
+  token_stream.cpp
+  parser.cpp
+  expressions.cpp
+)
+target_include_directories(povtrace_parser PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(povtrace_parser PUBLIC povtrace_lexer povtrace_scene)

@@ -1,0 +1,68 @@
+#include "parser/token_stream.h"
+
+#include "lexer/diagnostic.h"
+
+namespace povtrace {
+
+namespace {
+// POV-Ray gives up on include chains this deep; it is what a file including itself reaches.
+constexpr std::size_t kMaxIncludeDepth = 256;
+}  // namespace
+
+TokenStream::TokenStream(SourceManager& sources, FileId mainFile, std::vector<std::filesystem::path> libraryPaths)
+    : sources_(sources),
+      sceneFolder_(std::filesystem::path(sources.file(mainFile).name).parent_path()),
+      libraryPaths_(std::move(libraryPaths)) {
+    levels_.push_back({Lexer(sources_, mainFile), {}});
+}
+
+void TokenStream::fill() {
+    while (levels_.back().putBack.empty()) {
+        Token token = levels_.back().lexer.next();
+        if (token.is(TokenKind::EndOfFile) && levels_.size() > 1) {
+            levels_.pop_back();
+            continue;
+        }
+        levels_.back().putBack.push_back(std::move(token));
+    }
+}
+
+const Token& TokenStream::peek() {
+    fill();
+    return levels_.back().putBack.back();
+}
+
+Token TokenStream::take() {
+    fill();
+    Token token = std::move(levels_.back().putBack.back());
+    levels_.back().putBack.pop_back();
+    return token;
+}
+
+void TokenStream::unget(Token token) { levels_.back().putBack.push_back(std::move(token)); }
+
+std::filesystem::path TokenStream::resolve(const std::string& name) const {
+    const std::filesystem::path asWritten(name);
+    if (asWritten.is_absolute()) return asWritten;
+    // The scene's folder first, then each library path in order, as the user's +L switches list them.
+    std::vector<std::filesystem::path> folders{sceneFolder_};
+    folders.insert(folders.end(), libraryPaths_.begin(), libraryPaths_.end());
+    for (const auto& folder : folders) {
+        auto candidate = folder / asWritten;
+        std::error_code ignored;
+        if (std::filesystem::exists(candidate, ignored)) return candidate;
+    }
+    return {};
+}
+
+void TokenStream::include(const std::string& name, SourceLocation where) {
+    if (levels_.size() >= kMaxIncludeDepth)
+        throw SceneError(where, "too many nested include files (is '" + name + "' including itself?)");
+    const auto path = resolve(name);
+    if (path.empty()) throw SceneError(where, "cannot find include file '" + name + "'");
+    const auto file = sources_.load(path, where);
+    if (!file) throw SceneError(where, "cannot read include file '" + path.string() + "'");
+    levels_.push_back({Lexer(sources_, *file), {}});
+}
+
+}  // namespace povtrace

@@ -1,0 +1,10 @@
+add_library(povtrace_render STATIC
+  intersect.cpp
+  tracer.cpp
+  gamma.cpp
+  hash_table.cpp
+  jitter.cpp
+  renderer.cpp
+)
+target_include_directories(povtrace_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(povtrace_render PUBLIC povtrace_scene povtrace_image TBB::tbb)

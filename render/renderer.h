@@ -1,0 +1,36 @@
+#pragma once
+// Turns a scene into a picture: one primary ray per pixel (more with anti-aliasing), traced and shaded.
+
+#include "image/image.h"
+#include "scene/scene.h"
+
+namespace povtrace {
+
+struct AntialiasSettings {
+    bool enabled = false;
+    double threshold = 0.3;
+    int method = 1;
+    int depth = 3;
+    double jitterAmount = 1.0;  // 0: no jitter (POV-Ray's -J)
+    double gamma = 2.5;         // Antialias_Gamma: colours are compared after this gamma
+};
+
+// The part of the picture to render, in pixels, end exclusive. Pixels outside it stay black (and
+// transparent with +UA).
+struct PixelRegion {
+    int startColumn = 0, endColumn = 0, startRow = 0, endRow = 0;
+};
+
+struct RenderSettings {
+    int width = 160;
+    int height = 120;
+    PixelRegion region;  // all zero: the whole picture
+    AntialiasSettings antialias;
+    int threads = 0;  // 0: every core
+    bool outputAlpha = false;
+};
+
+// A picture in linear light (or in the scene's own values where gamma handling is off).
+Image render(const Scene& scene, const RenderSettings& settings);
+
+}  // namespace povtrace

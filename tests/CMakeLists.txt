@@ -1,0 +1,80 @@
+include(GoogleTest)
+
+# Unit tests: one executable, one file per module under test.
+add_executable(povtrace_unit_tests
+  lexer_test.cpp
+  diagnostic_test.cpp
+  options_test.cpp
+)
+target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_options GTest::gtest_main)
+target_compile_definitions(povtrace_unit_tests PRIVATE
+  POVTRACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(povtrace_unit_tests DISCOVERY_TIMEOUT 30)
+
+# ---------------------------------------------------------------------------------------------------
+# Bad input: each case runs povtrace and expects a clean failure with a message matching a pattern.
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad_input)
+function(add_bad_input_test name expect)
+  add_test(NAME bad_input.${name}
+    COMMAND ${CMAKE_COMMAND} -DPOVTRACE=$<TARGET_FILE:povtrace>
+      -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bad_input/${name} "-DARGS=${ARGN}" "-DEXPECT=${expect}"
+      -DOUTPUT=out.png -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expecting_error.cmake)
+endfunction()
+
+#                  name                  stderr must match                                        arguments
+add_bad_input_test(missing_scene         "cannot open scene file .*no_such_scene.pov"               +I${BAD}/no_such_scene.pov +Oout.png)
+add_bad_input_test(unterminated_string   "unterminated_string.pov:2:17: error: unterminated string" +I${BAD}/unterminated_string.pov +Oout.png)
+add_bad_input_test(unterminated_comment  "unterminated_comment.pov:2:1: error: unterminated comment" +I${BAD}/unterminated_comment.pov +Oout.png)
+add_bad_input_test(stray_character       "stray_character.pov:2:23: error: unexpected character '@'" +I${BAD}/stray_character.pov +Oout.png)
+add_bad_input_test(missing_include       "missing_include.pov:1:10: error: cannot find include file 'no_such_file_anywhere.inc'" +I${BAD}/missing_include.pov +Oout.png)
+add_bad_input_test(unreadable_include    "unreadable_include.pov:1:10: error: cannot read include file" +I${BAD}/unreadable_include.pov +Oout.png)
+add_bad_input_test(error_in_include      "has_error.inc:3:55: error: .*included from .*include_with_error.pov:1:10" +I${BAD}/include_with_error.pov +Oout.png)
+add_bad_input_test(syntax_error          "syntax_error.pov:3:1: error: expected .*'}'.*light_source" +I${BAD}/syntax_error.pov +Oout.png)
+add_bad_input_test(undeclared_identifier "undeclared.pov:1:21: error: undeclared identifier 'Radius'" +I${BAD}/undeclared.pov +Oout.png)
+add_bad_input_test(unsupported_feature   "unsupported.pov:3:1: error: 'sphere_sweep' is not supported yet" +I${BAD}/unsupported.pov +Oout.png)
+add_bad_input_test(bad_switch_value      "error: .*\\+Wabc"                                        +I${BAD}/syntax_error.pov +Wabc +Oout.png)
+add_bad_input_test(missing_ini           "error: .*no_such_settings.ini"                          ${BAD}/no_such_settings.ini +I${BAD}/syntax_error.pov +Oout.png)
+add_bad_input_test(unknown_output_format "error: .*\\+FZ"                                          +I${BAD}/syntax_error.pov +FZ +Oout.png)
+
+# ---------------------------------------------------------------------------------------------------
+# Reference tests: every scene under scenes/, rendered by POV-Ray during the test run and by povtrace
+# at the same switches, compared by `povtrace compare` (at most 0.5% of pixels off by more than 0.02).
+# A scene may ask for stricter criteria with a line `// reference: --max-fraction 0.001`.
+# scenes/expected_failures.txt lists "scene variant reason" for known mismatches; such a test fails
+# when the scene starts to match, so that the list stays honest.
+set(POVTRACE_REFERENCE_VARIANTS "noaa;aa")
+set(POVTRACE_REFERENCE_SWITCHES_noaa "+W320;+H240;-A")
+set(POVTRACE_REFERENCE_SWITCHES_aa "+W320;+H240;+A0.3")
+
+file(GLOB_RECURSE reference_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.pov)
+set(expected_failures_file ${PROJECT_SOURCE_DIR}/scenes/expected_failures.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${expected_failures_file})
+file(STRINGS ${expected_failures_file} expected_failures REGEX "^[^#]")
+
+foreach(scene ${reference_scenes})
+  file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR}/scenes ${scene})
+  string(REGEX REPLACE "\\.pov$" "" name ${relative})
+  string(REPLACE "/" "." test_name ${name})
+  file(STRINGS ${scene} criteria_lines REGEX "^// reference: ")
+  set(criteria "")
+  foreach(line ${criteria_lines})
+    string(REGEX REPLACE "^// reference: " "" line ${line})
+    separate_arguments(line_arguments UNIX_COMMAND "${line}")
+    list(APPEND criteria ${line_arguments})
+  endforeach()
+  foreach(variant ${POVTRACE_REFERENCE_VARIANTS})
+    set(test reference.${test_name}.${variant})
+    add_test(NAME ${test}
+      COMMAND povtrace compare ${scene} ${POVTRACE_REFERENCE_SWITCHES_${variant}} ${criteria}
+        --reference-cache ${CMAKE_BINARY_DIR}/reference-cache
+        --sheet ${CMAKE_BINARY_DIR}/reference/${test_name}.${variant}.compare.png
+      WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(${test} PROPERTIES LABELS reference TIMEOUT 600)
+    foreach(entry ${expected_failures})
+      if(entry MATCHES "^${relative}[ \t]+${variant}[ \t]")
+        set_tests_properties(${test} PROPERTIES WILL_FAIL TRUE)
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/reference)

@@ -1,0 +1,3 @@
+camera { location <0, 0, -3> look_at <0, 0, 0> }
+/* this comment
+   never ends
