@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 
 namespace povtrace {
 
@@ -237,6 +239,13 @@ void setFileType(Setting& s) {
     setBitDepth(s, *bits);
 }
 
+// ---- what each option does
+
+void setInput(Setting& s) { s.options.inputFile = s.value; }
+void setOutput(Setting& s) { s.options.outputFile = s.value; }
+void setIncludeHeader(Setting& s) { s.options.includeHeader = s.value; }
+void includeIni(Setting& s) { s.includeIni(s.value); }
+
 void setPositive(Setting& s, int& field) {
     if (std::optional<int> v = s.integer()) {
         if (*v < 1)
@@ -245,10 +254,54 @@ void setPositive(Setting& s, int& field) {
             field = *v;
     }
 }
+void setWidth(Setting& s) { setPositive(s, s.options.width); }
+void setHeight(Setting& s) { setPositive(s, s.options.height); }
+
+void setBits(Setting& s) {
+    if (std::optional<int> v = s.integer()) setBitDepth(s, *v);
+}
+void setCompression(Setting& s) {
+    if (std::optional<int> v = s.integer()) s.options.compression = std::clamp(*v, 0, 100);  // POV-Ray clips
+}
+void setVersion(Setting& s) {
+    if (std::optional<double> v = s.number()) s.options.languageVersion = *v;
+}
+void setClock(Setting& s) {
+    if (std::optional<double> v = s.number()) s.options.clock = *v;
+}
 
 template <RegionBound Options::*bound>
 void setBound(Setting& s) {
     if (std::optional<double> v = s.number()) s.options.*bound = RegionBound{*v, true};
+}
+
+void setThreshold(Setting& s) {
+    if (!s.hasValue) return;  // a bare +A keeps the threshold
+    if (std::optional<double> v = s.number()) s.options.antialiasThreshold = *v;
+}
+void setSamplingMethod(Setting& s) {
+    if (std::optional<int> v = s.integer()) clampWithWarning(s, s.options.samplingMethod, *v, 1, 2);
+}
+void setDepth(Setting& s) {
+    if (std::optional<int> v = s.integer()) clampWithWarning(s, s.options.antialiasDepth, *v, 1, 9);
+}
+void setJitterAmount(Setting& s) {
+    if (!s.hasValue) return;
+    if (std::optional<double> v = s.number()) {
+        s.options.jitterAmount = *v;
+        if (*v <= 0) s.options.jitter = false;  // the manual: an amount <= 0 turns jitter off
+    }
+}
+void setAntialiasGamma(Setting& s) {
+    std::optional<double> v = s.number();
+    if (v && *v <= 0) s.fail(s.name + " must be positive, not " + s.value);
+    if (v && *v > 0) s.options.antialiasGamma = *v;
+}
+
+void setThreads(Setting& s) {
+    std::optional<int> v = s.integer();
+    if (v && *v < 0) s.fail(s.name + " must be 0 (every core) or more, not " + std::to_string(*v));
+    if (v && *v >= 0) clampWithWarning(s, s.options.threads, *v, 0, 512);  // POV-Ray's limit
 }
 
 // "sRGB" or a positive number, as POV-Ray 3.7 takes Display_Gamma and File_Gamma.
@@ -257,8 +310,21 @@ std::optional<double> readGamma(Setting& s, bool& isSRGB) {
     if (isSRGB) return std::nullopt;
     std::string_view rest;
     std::optional<double> gamma = leadingNumber<double>(s.value, rest);
-    if (!gamma || *gamma <= 0) s.fail(s.name + " must be sRGB or a positive number, not '" + s.value + "'");
-    return gamma && *gamma > 0 ? gamma : std::nullopt;
+    if (gamma && *gamma > 0) return gamma;
+    s.fail(s.name + " must be sRGB or a positive number, not '" + s.value + "'");
+    return std::nullopt;
+}
+void setDisplayGamma(Setting& s) {
+    bool isSRGB = false;
+    std::optional<double> gamma = readGamma(s, isSRGB);
+    if (isSRGB) s.options.displayGamma.reset();
+    if (gamma) s.options.displayGamma = gamma;
+}
+void setFileGamma(Setting& s) {
+    bool isSRGB = false;
+    std::optional<double> gamma = readGamma(s, isSRGB);
+    if (isSRGB) s.options.fileGamma = "sRGB";
+    if (gamma) s.options.fileGamma = numberText(*gamma);
 }
 
 // Declare=Name=Value, read as POV-Ray 3.7 reads it: a value holding a double quote is the string
@@ -266,7 +332,8 @@ std::optional<double> readGamma(Setting& s, bool& isSRGB) {
 void addDeclaration(Setting& s) {
     size_t equals = s.value.find('=');
     std::string name(trim(std::string_view(s.value).substr(0, equals)));
-    if (equals == std::string::npos || trim(std::string_view(s.value).substr(equals + 1)).empty()) {
+    std::string value(equals == std::string::npos ? "" : trim(std::string_view(s.value).substr(equals + 1)));
+    if (value.empty()) {
         s.warn("Declare=" + s.value + " has no value; ignored (write Declare=Name=Value)");
         return;
     }
@@ -276,16 +343,16 @@ void addDeclaration(Setting& s) {
     }
     Options::Declaration declaration;
     declaration.name = name;
-    declaration.value = std::string(trim(std::string_view(s.value).substr(equals + 1)));
-    if (size_t quote = declaration.value.find('"'); quote != std::string::npos) {
-        size_t close = declaration.value.find('"', quote + 1);
+    declaration.value = value;
+    if (size_t quote = value.find('"'); quote != std::string::npos) {
+        size_t close = value.find('"', quote + 1);
         declaration.isString = true;
-        declaration.text = declaration.value.substr(quote + 1, close == std::string::npos ? close : close - quote - 1);
+        declaration.text = value.substr(quote + 1, close == std::string::npos ? close : close - quote - 1);
     } else {
-        declaration.number = std::atof(declaration.value.c_str());
+        declaration.number = std::atof(value.c_str());
         std::string_view rest;
-        if (!leadingNumber<double>(declaration.value, rest) || !trim(rest).empty())
-            s.warn("Declare=" + name + ": '" + declaration.value + "' is not a number; declared as " +
+        if (!leadingNumber<double>(value, rest) || !trim(rest).empty())
+            s.warn("Declare=" + name + ": '" + value + "' is not a number; declared as " +
                    numberText(declaration.number) + ", as POV-Ray does");
     }
     auto& all = s.options.declarations;
@@ -305,117 +372,90 @@ void addLibraryPath(Setting& s) {
     if (std::find(paths.begin(), paths.end(), fs::path(s.value)) == paths.end()) paths.emplace_back(s.value);
 }
 
-// Options that do not change povtrace's picture: checked like POV-Ray checks them, then dropped.
+// Options that do not change povtrace's picture: checked as POV-Ray checks them, then dropped.
 void ignore(Setting&) {}
-void ignoreBool(Setting& s) { if (!s.fromSwitch) s.boolean(); }
-void ignoreInt(Setting& s) { if (s.hasValue) s.integer(); }
-void ignoreFloat(Setting& s) { if (s.hasValue) s.number(); }
+void ignoreBool(Setting& s) {
+    if (!s.fromSwitch) s.boolean();
+}
+void ignoreInt(Setting& s) {
+    if (s.hasValue) s.integer();
+}
+void ignoreFloat(Setting& s) {
+    if (s.hasValue) s.number();
+}
 
-// Options that would change the result but povtrace does not implement: said once, then dropped.
+// Options that would change the result but povtrace does not implement: warned about, then dropped.
 void unsupportedBool(Setting& s) {
     if (s.fromSwitch ? s.on : s.boolean()) s.warn(s.name + " is not supported by povtrace; ignored");
 }
 void unsupportedValue(Setting& s) {
     if (s.hasValue && !trim(s.value).empty()) s.warn(s.name + " is not supported by povtrace; ignored");
 }
-void deprecated(Setting& s) { s.warn(s.name + " is no longer used by POV-Ray 3.7; ignored"); }
-
-// Shell commands only run when a command is given; their _Return partners mean nothing without one.
-void unsupportedCommand(Setting& s) {
+void unsupportedCreateIni(Setting& s) {  // a file name, on (scene.ini) or off
+    bool off = !s.fromSwitch && isBoolWord(s.value) && !povrayTruth(s.value);
+    if (!off) unsupportedValue(s);
+}
+void unsupportedDitherMethod(Setting& s) {  // +TH turns dithering on; the key only picks the method
+    if (s.fromSwitch) unsupportedBool(s);
+}
+void unsupportedQuality(Setting& s) {  // 9 to 11 are all full quality
+    if (std::optional<int> v = s.integer(); v && *v < 9)
+        s.warn(s.name + " below 9 is not supported; rendering at full quality");
+}
+void unsupportedAnimation(Setting& s) {  // any Final_Frame but -1 starts POV-Ray's animation loop
+    if (std::optional<int> v = s.integer(); v && *v != -1)
+        s.warn("animation is not supported; rendering one frame");
+}
+void unsupportedCommand(Setting& s) {  // the _Return partners mean nothing without a command
     if (!trim(s.value).empty()) s.warn(s.name + ": povtrace does not run shell commands; ignored");
 }
+void deprecated(Setting& s) { s.warn(s.name + " is no longer used by POV-Ray 3.7; ignored"); }
 
-// POV-Ray 3.7's options (processrenderoptions.cpp lists the same ones). Switch letters are matched
-// longest first, so AM is tried before A.
+// POV-Ray 3.7's options, as its processrenderoptions.cpp lists them. `param` matters for switches
+// only; their letters are matched longest first, so AM is tried before A.
 const OptionSpec kOptions[] = {
     // What to read and where to write.
-    {"Input_File_Name", "I", Param::Required, nullptr, [](Setting& s) { s.options.inputFile = s.value; }},
-    {"Output_File_Name", "O", Param::Required, nullptr, [](Setting& s) { s.options.outputFile = s.value; }},
+    {"Input_File_Name", "I", Param::Required, nullptr, setInput},
+    {"Output_File_Name", "O", Param::Required, nullptr, setOutput},
     {"Output_To_File", nullptr, Param::None, &Options::outputToFile, nullptr},
     {"Output_File_Type", "F", Param::Optional, &Options::outputToFile, setFileType},
-    {"Bits_Per_Color", nullptr, Param::None, nullptr,
-     [](Setting& s) { if (auto v = s.integer()) setBitDepth(s, *v); }},
-    {"Bits_Per_Colour", nullptr, Param::None, nullptr,
-     [](Setting& s) { if (auto v = s.integer()) setBitDepth(s, *v); }},
-    {"Compression", nullptr, Param::None, nullptr,
-     [](Setting& s) { if (auto v = s.integer()) s.options.compression = std::clamp(*v, 0, 100); }},
+    {"Bits_Per_Color", nullptr, Param::None, nullptr, setBits},
+    {"Bits_Per_Colour", nullptr, Param::None, nullptr, setBits},
+    {"Compression", nullptr, Param::None, nullptr, setCompression},
     {"Output_Alpha", "UA", Param::None, &Options::outputAlpha, nullptr},
     {"Library_Path", "L", Param::Required, nullptr, addLibraryPath},
-    {"Include_Ini", nullptr, Param::None, nullptr, [](Setting& s) { s.includeIni(s.value); }},
-    {"Include_Header", "HI", Param::Required, nullptr, [](Setting& s) { s.options.includeHeader = s.value; }},
+    {"Include_Ini", nullptr, Param::None, nullptr, includeIni},
+    {"Include_Header", "HI", Param::Required, nullptr, setIncludeHeader},
     {"Declare", nullptr, Param::None, nullptr, addDeclaration},
-    {"Version", "MV", Param::Required, nullptr,
-     [](Setting& s) { if (auto v = s.number()) s.options.languageVersion = *v; }},
-    {"Clock", "K", Param::Required, nullptr, [](Setting& s) { if (auto v = s.number()) s.options.clock = *v; }},
+    {"Version", "MV", Param::Required, nullptr, setVersion},
+    {"Clock", "K", Param::Required, nullptr, setClock},
 
     // The image.
-    {"Width", "W", Param::Required, nullptr, [](Setting& s) { setPositive(s, s.options.width); }},
-    {"Height", "H", Param::Required, nullptr, [](Setting& s) { setPositive(s, s.options.height); }},
+    {"Width", "W", Param::Required, nullptr, setWidth},
+    {"Height", "H", Param::Required, nullptr, setHeight},
     {"Start_Row", "SR", Param::Required, nullptr, setBound<&Options::startRow>},
     {"End_Row", "ER", Param::Required, nullptr, setBound<&Options::endRow>},
     {"Start_Column", "SC", Param::Required, nullptr, setBound<&Options::startColumn>},
     {"End_Column", "EC", Param::Required, nullptr, setBound<&Options::endColumn>},
-    {"File_Gamma", nullptr, Param::None, nullptr,
-     [](Setting& s) {
-         bool isSRGB = false;
-         std::optional<double> gamma = readGamma(s, isSRGB);
-         if (isSRGB) s.options.fileGamma = "sRGB";
-         if (gamma) s.options.fileGamma = numberText(*gamma);
-     }},
+    {"File_Gamma", nullptr, Param::None, nullptr, setFileGamma},
 
     // Anti-aliasing. +A0.3 and +J0.5 turn the feature on and set its amount in one go.
     {"Antialias", nullptr, Param::None, &Options::antialias, nullptr},
-    {"Antialias_Threshold", "A", Param::Optional, &Options::antialias,
-     [](Setting& s) { if (!s.hasValue) return; if (auto v = s.number()) s.options.antialiasThreshold = *v; }},
-    {"Sampling_Method", "AM", Param::Required, nullptr,
-     [](Setting& s) { if (auto v = s.integer()) clampWithWarning(s, s.options.samplingMethod, *v, 1, 2); }},
-    {"Antialias_Depth", "R", Param::Required, nullptr,
-     [](Setting& s) { if (auto v = s.integer()) clampWithWarning(s, s.options.antialiasDepth, *v, 1, 9); }},
+    {"Antialias_Threshold", "A", Param::Optional, &Options::antialias, setThreshold},
+    {"Sampling_Method", "AM", Param::Required, nullptr, setSamplingMethod},
+    {"Antialias_Depth", "R", Param::Required, nullptr, setDepth},
     {"Jitter", nullptr, Param::None, &Options::jitter, nullptr},
-    {"Jitter_Amount", "J", Param::Optional, &Options::jitter,
-     [](Setting& s) {
-         if (!s.hasValue) return;
-         if (auto v = s.number()) {
-             s.options.jitterAmount = *v;
-             if (*v <= 0) s.options.jitter = false;  // the manual: an amount <= 0 turns jitter off
-         }
-     }},
-    {"Antialias_Gamma", "AG", Param::Required, nullptr,
-     [](Setting& s) {
-         if (auto v = s.number()) {
-             if (*v <= 0)
-                 s.fail(s.name + " must be positive, not " + s.value);
-             else
-                 s.options.antialiasGamma = *v;
-         }
-     }},
+    {"Jitter_Amount", "J", Param::Optional, &Options::jitter, setJitterAmount},
+    {"Antialias_Gamma", "AG", Param::Required, nullptr, setAntialiasGamma},
 
     // The run itself.
-    {"Work_Threads", "WT", Param::Required, nullptr,
-     [](Setting& s) {
-         if (auto v = s.integer()) {
-             if (*v < 0)
-                 s.fail(s.name + " must be 0 (every core) or more, not " + std::to_string(*v));
-             else
-                 clampWithWarning(s, s.options.threads, *v, 0, 512);
-         }
-     }},
+    {"Work_Threads", "WT", Param::Required, nullptr, setThreads},
     {"Display", nullptr, Param::None, &Options::display, nullptr},
     {"Video_Mode", "D", Param::Optional, &Options::display, ignore},  // +D0T: mode 0, palette T
     {"Palette", nullptr, Param::None, nullptr, ignore},
-    {"Display_Gamma", nullptr, Param::None, nullptr,
-     [](Setting& s) {
-         bool isSRGB = false;
-         std::optional<double> gamma = readGamma(s, isSRGB);
-         if (isSRGB) s.options.displayGamma.reset();
-         if (gamma) s.options.displayGamma = gamma;
-     }},
+    {"Display_Gamma", nullptr, Param::None, nullptr, setDisplayGamma},
     {"Verbose", "V", Param::None, &Options::verbose, nullptr},
     {"Pause_When_Done", "P", Param::None, &Options::pauseWhenDone, nullptr},
-    {"Quality", "Q", Param::Required, nullptr,
-     [](Setting& s) {
-         if (auto v = s.integer(); v && *v < 9) s.warn(s.name + " below 9 is not supported; rendering at full quality");
-     }},
 
     // Accepted and ignored: they tune speed, memory or console output, not the picture.
     {"All_Console", nullptr, Param::None, nullptr, ignoreBool},
@@ -476,15 +516,13 @@ const OptionSpec kOptions[] = {
     {"Fatal_Error_Return", nullptr, Param::None, nullptr, ignore},
 
     // Accepted with a warning: they would change the result, and povtrace does not do them.
-    {"Final_Frame", "KFF", Param::Required, nullptr,
-     [](Setting& s) { if (auto v = s.integer(); v && *v != -1) s.warn("animation is not supported; rendering one frame"); }},
+    {"Quality", "Q", Param::Required, nullptr, unsupportedQuality},
+    {"Final_Frame", "KFF", Param::Required, nullptr, unsupportedAnimation},
     {"Field_Render", "UF", Param::None, nullptr, unsupportedBool},
     {"Continue_Trace", "C", Param::None, nullptr, unsupportedBool},
-    {"Create_Ini", "GI", Param::Required, nullptr,  // a file name, on (scene.ini) or off
-     [](Setting& s) { if (s.fromSwitch || povrayTruth(s.value) || !isBoolWord(s.value)) unsupportedValue(s); }},
+    {"Create_Ini", "GI", Param::Required, nullptr, unsupportedCreateIni},
     {"Dither", nullptr, Param::None, nullptr, unsupportedBool},
-    {"Dither_Method", "TH", Param::Optional, nullptr,
-     [](Setting& s) { if (s.fromSwitch) unsupportedBool(s); }},
+    {"Dither_Method", "TH", Param::Optional, nullptr, unsupportedDitherMethod},
     {"Grayscale_Output", nullptr, Param::None, nullptr, unsupportedBool},
     {"Greyscale_Output", nullptr, Param::None, nullptr, unsupportedBool},
     {"Radiosity_From_File", "RFI", Param::None, nullptr, unsupportedBool},
@@ -581,7 +619,8 @@ size_t readIniValue(std::string_view line, size_t pos, std::string& value) {
         if (!isBlank(c)) continue;
         size_t next = skipBlanks(line, pos);
         if (next == line.size() || std::string_view(";#,").find(line[next]) != std::string_view::npos) break;
-        if ((line[next] == '+' || line[next] == '-') && next + 1 < line.size() && isAlpha(line[next + 1])) break;
+        bool sign = line[next] == '+' || line[next] == '-';
+        if (sign && next + 1 < line.size() && isAlpha(line[next + 1])) break;  // a switch
         size_t word = next;
         while (word < line.size() && isIdentifierChar(line[word])) ++word;
         if (word > next && findKey(line.substr(next, word - next)) != nullptr) break;
@@ -623,7 +662,8 @@ std::optional<fs::path> findIniFile(const std::string& name, const std::vector<f
     names.push_back(name + ".ini");
     names.push_back(name + ".INI");
     std::vector<fs::path> directories{fs::path()};
-    if (fs::path(name).is_relative()) directories.insert(directories.end(), libraryPaths.begin(), libraryPaths.end());
+    if (fs::path(name).is_relative())
+        directories.insert(directories.end(), libraryPaths.begin(), libraryPaths.end());
     for (const fs::path& directory : directories)
         for (const std::string& candidate : names)
             if (fs::path path = directory / candidate; isReadableFile(path)) return path;
@@ -631,7 +671,6 @@ std::optional<fs::path> findIniFile(const std::string& name, const std::vector<f
 }
 
 }  // namespace
-
 
 // ------------------------------------------------------------------------------------------------
 
@@ -684,17 +723,26 @@ void OptionParser::parseArgument(const std::string& argument) {
 // An item on the command line or among an INI line's switches. `place` names it in messages.
 void OptionParser::parseItem(const std::string& item, const std::string& place) {
     // The Unix front end answers these before anything else is read.
-    for (const char* help : {"-h", "-?", "-help", "--help"})
-        if (item == help) return void(options_.showHelp = true);
-    for (const char* version : {"--version", "-version", "--V"})
-        if (item == version) return void(options_.showVersion = true);
+    auto isOneOf = [&item](std::initializer_list<std::string_view> words) {
+        return std::find(words.begin(), words.end(), item) != words.end();
+    };
+    if (isOneOf({"-h", "-?", "-help", "--help"})) {
+        options_.showHelp = true;
+        return;
+    }
+    if (isOneOf({"--version", "-version", "--V"})) {
+        options_.showVersion = true;
+        return;
+    }
 
     if (item.front() == '+' || item.front() == '-') {
         std::string_view body = std::string_view(item).substr(1);
-        if (const OptionSpec* spec = findSwitch(body))
-            applySwitch(*this, *spec, item.front(), body.substr(std::string_view(spec->letters).size()), place);
-        else
+        if (const OptionSpec* spec = findSwitch(body)) {
+            std::string_view rest = body.substr(std::string_view(spec->letters).size());
+            applySwitch(*this, *spec, item.front(), rest, place);
+        } else {
             note(false, place, "unknown switch '" + item + "', ignored");
+        }
         return;
     }
 
@@ -751,7 +799,8 @@ void OptionParser::parseIniFile(const fs::path& path, const std::string& section
     parseIniText(*text, path.string(), section);
 }
 
-void OptionParser::parseIniText(const std::string& text, const std::string& origin, const std::string& section) {
+void OptionParser::parseIniText(const std::string& text, const std::string& origin,
+                                const std::string& section) {
     if (iniDepth_ >= kMaxIniDepth) {
         note(true, origin, "INI files nested more than " + std::to_string(kMaxIniDepth) +
                                " deep; does one include itself?");
@@ -766,8 +815,7 @@ void OptionParser::parseIniText(const std::string& text, const std::string& orig
         size_t end = rest.find_first_of("\r\n");
         std::string line(rest.substr(0, end));
         rest.remove_prefix(end == std::string_view::npos ? rest.size() : end);
-        if (rest.starts_with("\r\n")) rest.remove_prefix(2);
-        else if (!rest.empty()) rest.remove_prefix(1);
+        rest.remove_prefix(rest.starts_with("\r\n") ? 2 : std::min<size_t>(rest.size(), 1));  // the line end
 
         std::string place = origin + ":" + std::to_string(number);
         size_t start = skipBlanks(line, 0);
@@ -785,7 +833,8 @@ void OptionParser::parseIniText(const std::string& text, const std::string& orig
         if (reading) parseIniLine(line, place);
         if (rest.empty()) break;
     }
-    if (!sectionFound) note(false, origin, "no section [" + section + "]; read only the part before the first label");
+    if (!sectionFound)
+        note(false, origin, "no section [" + section + "]; read only the part before the first label");
     --iniDepth_;
 }
 
@@ -808,7 +857,8 @@ void OptionParser::parseIniLine(const std::string& line, const std::string& plac
         }
     }
     // Switches ("+W320 +H240"), nested INI files, the scene: as on the command line.
-    for (const std::string& item : splitItems(std::string_view(line).substr(pos), true)) parseItem(item, place);
+    for (const std::string& item : splitItems(std::string_view(line).substr(pos), true))
+        parseItem(item, place);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -869,7 +919,8 @@ std::optional<RenderRegion> renderRegion(const Options& options, std::string* er
         problem = "the end row (+ER/End_Row " + numberText(options.endRow.value) + ")";
     if (!problem.empty()) {
         if (error != nullptr)
-            *error = problem + " lies outside the " + std::to_string(width) + "x" + std::to_string(height) + " image";
+            *error = problem + " lies outside the " + std::to_string(width) + "x" + std::to_string(height) +
+                     " image";
         return std::nullopt;
     }
     region.right = std::max(region.right, region.left);  // a start past the end renders nothing

@@ -21,7 +21,7 @@ struct RegionBound {
 };
 
 struct Options {
-    std::filesystem::path inputFile;   // +I / Input_File_Name / a bare *.pov argument; empty: the default scene
+    std::filesystem::path inputFile;   // +I / Input_File_Name / a bare *.pov; empty: the default scene
     std::filesystem::path outputFile;  // +O / Output_File_Name as given; read it through defaultOutputFile()
     bool outputToFile = true;          // +F / -F / Output_To_File
 
@@ -52,7 +52,7 @@ struct Options {
     bool verbose = false;        // +V / Verbose
     bool pauseWhenDone = false;  // +P / Pause_When_Done: accepted, nothing to wait for
 
-    std::optional<double> displayGamma;    // Display_Gamma; unset or "sRGB": sRGB
+    std::optional<double> displayGamma;    // Display_Gamma; unset: sRGB (Display_Gamma=sRGB unsets it)
     std::optional<std::string> fileGamma;  // File_Gamma: "sRGB" or a positive number ("2.2"); unset: sRGB
 
     double clock = 0.0;  // +K / Clock
@@ -61,7 +61,7 @@ struct Options {
     std::optional<double> languageVersion;  // +MV / Version: the #version the scene starts with
 
     // Declare=Name=Value: identifiers the scene sees as if #declared before it. As in POV-Ray 3.7 the
-    // first declaration of a name wins; the parser keeps only that one.
+    // first declaration of a name wins, so OptionParser keeps only that one (and warns of the rest).
     struct Declaration {
         std::string name;
         std::string value;      // the text after the second '=', as given

@@ -7,6 +7,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <iostream>
 #include <ostream>
 #include <stdexcept>
 
@@ -36,10 +37,14 @@ ParseOptions parseOptionsFor(const Options& options) {
     parse.libraryPaths = options.libraryPaths;
     parse.libraryPaths.emplace_back(POVTRACE_INCLUDE_DIR);
     parse.clock = options.clock;
+    parse.inputFileName = options.inputFile.string();
     parse.imageWidth = options.width;
     parse.imageHeight = options.height;
     for (const auto& declaration : options.declarations)
-        parse.declarations.emplace_back(declaration.name, declaration.number);
+        parse.declarations.emplace_back(declaration.name, declaration.isString ? Value(declaration.text)
+                                                                               : Value(declaration.number));
+    // POV-Ray prints #debug text on the console as it parses.
+    parse.debugOutput = [](const std::string& text) { std::cerr << text << std::flush; };
     return parse;
 }
 

@@ -122,15 +122,22 @@ double numberValue(std::string_view spelling, SourceLocation start) {
 
 }  // namespace
 
-Lexer::Lexer(const SourceManager& sources, FileId file) : file_(sources.file(file)), fileId_(file) {
+Lexer::Lexer(const SourceManager& sources, FileId file) : file_(&sources.file(file)), fileId_(file) {
     // SourceManager::load drops a byte order mark; text added directly may still have one. Columns count
     // bytes, so the first token is in column 4.
-    if (file_.text.starts_with("\xEF\xBB\xBF")) advance(3);
+    if (file_->text.starts_with("\xEF\xBB\xBF")) advance(3);
+}
+
+Lexer::Lexer(const SourceManager& sources, SourceLocation start)
+    : file_(&sources.file(start.file)), fileId_(start.file) {
+    pos_ = file_->lineStarts.at(start.line - 1) + (start.column - 1);
+    line_ = start.line;
+    column_ = start.column;
 }
 
 char Lexer::peek(std::size_t ahead) const {
     const std::size_t at = pos_ + ahead;
-    return at < file_.text.size() ? file_.text[at] : '\0';
+    return at < file_->text.size() ? file_->text[at] : '\0';
 }
 
 void Lexer::advance(std::size_t count) {
@@ -151,7 +158,7 @@ Token Lexer::next() {
         const SourceLocation start = here();
         if (atEnd()) return makeToken(TokenKind::EndOfFile, start);
 
-        const char c = file_.text[pos_];
+        const char c = file_->text[pos_];
         switch (c) {
         case '{': return punctuation(TokenKind::LeftBrace, start, 1);
         case '}': return punctuation(TokenKind::RightBrace, start, 1);
@@ -196,7 +203,7 @@ Token Lexer::next() {
 }
 
 void Lexer::skipTrivia() {
-    const std::string& text = file_.text;
+    const std::string& text = file_->text;
     while (pos_ < text.size()) {
         switch (text[pos_]) {
         case ' ':
@@ -228,7 +235,7 @@ void Lexer::skipBlockComment() {
     // An unclosed comment is reported at the outermost "/*": since comments nest, an inner one left open
     // leaves every enclosing one open too.
     const SourceLocation start = here();
-    const std::string& text = file_.text;
+    const std::string& text = file_->text;
     advance(2);
     int depth = 1;
     while (depth > 0) {
@@ -251,14 +258,14 @@ void Lexer::skipBlockComment() {
 }
 
 Token Lexer::punctuation(TokenKind kind, SourceLocation start, std::size_t length) {
-    Token token = makeToken(kind, start, file_.text.substr(pos_, length));
+    Token token = makeToken(kind, start, file_->text.substr(pos_, length));
     advance(length);
     return token;
 }
 
 Token Lexer::lexNumber(SourceLocation start) {
     const std::size_t begin = pos_;
-    auto spellingSoFar = [&] { return std::string_view(file_.text).substr(begin, pos_ - begin); };
+    auto spellingSoFar = [&] { return std::string_view(file_->text).substr(begin, pos_ - begin); };
 
     while (isDigit(peek())) advance();
     if (peek() == '.') {
@@ -288,7 +295,7 @@ Token Lexer::lexNumber(SourceLocation start) {
 Token Lexer::lexWord(SourceLocation start) {
     const std::size_t begin = pos_;
     while (isIdentifierChar(peek())) advance();
-    std::string word = file_.text.substr(begin, pos_ - begin);
+    std::string word = file_->text.substr(begin, pos_ - begin);
     if (const std::optional<Keyword> keyword = lookupKeyword(word)) {
         return makeToken(TokenKind::Keyword, start, std::move(word), *keyword);
     }
@@ -296,7 +303,7 @@ Token Lexer::lexWord(SourceLocation start) {
 }
 
 Token Lexer::lexString(SourceLocation start) {
-    const std::string& text = file_.text;
+    const std::string& text = file_->text;
     advance();  // the opening quote
     std::string value;
     for (;;) {
@@ -362,7 +369,7 @@ std::optional<Token> Lexer::lexDirective(SourceLocation start) {
     if (!isIdentifierStart(peek())) return std::nullopt;
     const std::size_t begin = pos_;
     while (isIdentifierChar(peek())) advance();
-    const std::string word = file_.text.substr(begin, pos_ - begin);
+    const std::string word = file_->text.substr(begin, pos_ - begin);
     const std::optional<Keyword> keyword = lookupKeyword(word);
     if (!keyword) throw SceneError(start, concat({"unknown directive '#", word, "'"}));
     return makeToken(TokenKind::Directive, start, "#" + word, *keyword);

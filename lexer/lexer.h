@@ -13,12 +13,14 @@ namespace povtrace {
 class Lexer {
 public:
     Lexer(const SourceManager& sources, FileId file);
+    // Starts at `start`, the location of a token read before: how loops and macros read text again.
+    Lexer(const SourceManager& sources, SourceLocation start);
 
     // The next token; EndOfFile forever once the text is used up.
     Token next();
 
 private:
-    bool atEnd() const { return pos_ >= file_.text.size(); }
+    bool atEnd() const { return pos_ >= file_->text.size(); }
     // The character `ahead` places on, or '\0' past the end; no caller looks for a NUL, so none is mistaken.
     char peek(std::size_t ahead = 0) const;
     SourceLocation here() const { return {fileId_, line_, column_}; }
@@ -33,7 +35,7 @@ private:
     Token lexString(SourceLocation start);
     std::optional<Token> lexDirective(SourceLocation start);  // nullopt for a lone '#', which is ignored
 
-    const SourceFile& file_;
+    const SourceFile* file_;  // a pointer, so that a lexer can be assigned a new position
     FileId fileId_;
     std::size_t pos_ = 0;
     std::uint32_t line_ = 1;

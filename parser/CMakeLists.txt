@@ -1,6 +1,10 @@
 add_library(povtrace_parser STATIC
   token_stream.cpp
+  symbols.cpp
+  value.cpp
+  builtins.cpp
   parser.cpp
+  directives.cpp
   expressions.cpp
 )
 target_include_directories(povtrace_parser PUBLIC ${PROJECT_SOURCE_DIR})

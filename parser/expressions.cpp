@@ -1,5 +1,8 @@
-// Expressions: floats, vectors and colours with POV-Ray's promotion of floats to vectors.
+// Expressions: floats, vectors, colours and strings, with POV-Ray's operators and precedence
+// (lowest first): ?:, |, &, comparisons, + -, * /, unary ! - +, then .x-style components.
 
+#include "parser/array.h"
+#include "parser/builtins.h"
 #include "parser/parser.h"
 
 #include <cmath>
@@ -9,178 +12,479 @@ namespace povtrace {
 
 namespace {
 
-Value combine(const Value& a, const Value& b, double (*op)(double, double)) {
-    if (a.kind == Value::Kind::Float && b.kind == Value::Kind::Float) return Value::fromFloat(op(a.number, b.number));
-    if (a.kind == Value::Kind::Color || b.kind == Value::Kind::Color) {
-        Color c;
-        c.rgb = {op(a.color.rgb.r, b.color.rgb.r), op(a.color.rgb.g, b.color.rgb.g), op(a.color.rgb.b, b.color.rgb.b)};
-        c.filter = op(a.color.filter, b.color.filter);
-        c.transmit = op(a.color.transmit, b.color.transmit);
-        return Value::fromColor(c);
+// Comparisons and logical operators give 1 or 0, as in POV-Ray.
+Value truth(bool b) { return Value(b ? 1.0 : 0.0); }
+
+// POV-Ray's tolerance for "equal" and for "true": 1e-11 is false, and 0.1 + 0.2 = 0.3.
+constexpr double kEpsilon = 1e-10;
+bool isTrue(double v) { return std::abs(v) > kEpsilon; }
+
+// Arithmetic between numeric values, component by component, promoting as POV-Ray does: a float
+// meets a vector as a vector of that float, a vector meets a colour as a colour.
+template <typename Op>
+Value arithmetic(const Value& a, const Value& b, Op op) {
+    if (a.isFloat() && b.isFloat()) return Value(op(a.number(), b.number()));
+    if (a.isColor() || b.isColor()) {
+        const ColorValue x = a.asColor(), y = b.asColor();
+        ColorValue result;
+        for (int i = 0; i < 5; ++i) result.channels[i] = op(x.channels[i], y.channels[i]);
+        return Value(result);
     }
-    return Value::fromVector({op(a.vector.x, b.vector.x), op(a.vector.y, b.vector.y), op(a.vector.z, b.vector.z)});
+    const int size = std::max(a.isVector() ? a.vector().size : 0, b.isVector() ? b.vector().size : 0);
+    const VectorValue x = a.asVector(size), y = b.asVector(size);
+    VectorValue result;
+    result.size = size;
+    for (int i = 0; i < size; ++i) result[i] = op(x[i], y[i]);
+    return Value(result);
 }
 
-double add(double a, double b) { return a + b; }
-double subtract(double a, double b) { return a - b; }
-double multiply(double a, double b) { return a * b; }
-double divide(double a, double b) { return a / b; }
+// The component that `.x`, `.red` and the like select, by the keyword that names it.
+std::optional<int> componentIndex(Keyword keyword, bool ofColor) {
+    switch (keyword) {
+    case Keyword::X: case Keyword::U: case Keyword::Red: return 0;
+    case Keyword::Y: case Keyword::V: case Keyword::Green: return 1;
+    case Keyword::Z: case Keyword::Blue: return 2;
+    case Keyword::T: case Keyword::Filter: return 3;
+    case Keyword::Transmit: return ofColor ? 4 : 4;
+    default: return std::nullopt;
+    }
+}
 
 }  // namespace
 
-Value Parser::parseExpression() { return parseAdditive(); }
+bool Parser::parseCondition() {
+    const SourceLocation where = peek().location;
+    const Value v = parseExpression();
+    if (!v.isFloat()) throw SceneError(where, "expected a float condition, found a " + v.kindName());
+    return isTrue(v.number());
+}
+
+Value Parser::parseExpression() { return parseConditional(); }
+
+Value Parser::parseConditional() {
+    Value condition = parseLogical();
+    if (!peekOperator().is(TokenKind::Question)) return condition;
+    const Token question = takeRaw();
+    if (!condition.isFloat()) throw SceneError(question.location, "the condition before '?' must be a float");
+    Value whenTrue = parseConditional();
+    expect(TokenKind::Colon, "in the conditional expression");
+    Value whenFalse = parseConditional();
+    if (whenTrue.isString() || whenFalse.isString())
+        throw SceneError(question.location, "'?:' chooses between numbers, not strings");
+    return isTrue(condition.number()) ? whenTrue : whenFalse;
+}
+
+// POV-Ray gives '&' and '|' one precedence, applied left to right: (1 | 0 & 0) is 0.
+Value Parser::parseLogical() {
+    Value left = parseComparison();
+    for (;;) {
+        const TokenKind kind = peekOperator().kind;
+        if (kind != TokenKind::Ampersand && kind != TokenKind::Bar) return left;
+        const Token op = takeRaw();
+        const Value right = parseComparison();
+        if (!left.isFloat() || !right.isFloat())
+            throw SceneError(op.location, "'" + op.text + "' needs floats, not a " + left.kindName() + " and a " +
+                                              right.kindName());
+        left = kind == TokenKind::Ampersand ? truth(isTrue(left.number()) && isTrue(right.number()))
+                                            : truth(isTrue(left.number()) || isTrue(right.number()));
+    }
+}
+
+Value Parser::parseComparison() {
+    Value left = parseAdditive();
+    for (;;) {
+        const TokenKind kind = peekOperator().kind;
+        if (kind == TokenKind::RightAngle && insideVector_ > 0) return left;  // the '>' that closes < ... >
+        if (kind != TokenKind::Equal && kind != TokenKind::NotEqual && kind != TokenKind::LeftAngle &&
+            kind != TokenKind::RightAngle && kind != TokenKind::LessEqual && kind != TokenKind::GreaterEqual)
+            return left;
+        const Token op = takeRaw();
+        const Value right = parseAdditive();
+        if (left.isString() && right.isString()) {
+            // Strings compare as strcmp compares them.
+            const int order = left.string().compare(right.string());
+            switch (kind) {
+            case TokenKind::Equal: left = truth(order == 0); break;
+            case TokenKind::NotEqual: left = truth(order != 0); break;
+            case TokenKind::LeftAngle: left = truth(order < 0); break;
+            case TokenKind::RightAngle: left = truth(order > 0); break;
+            case TokenKind::LessEqual: left = truth(order <= 0); break;
+            default: left = truth(order >= 0); break;
+            }
+            continue;
+        }
+        if (!left.isNumeric() || !right.isNumeric())
+            throw SceneError(op.location, "'" + op.text + "' compares numbers, not a " + left.kindName() + " and a " +
+                                              right.kindName());
+        // Vectors compare component by component, giving a vector of 1s and 0s.
+        switch (kind) {
+        case TokenKind::Equal: left = arithmetic(left, right, [](double a, double b) { return double(std::abs(a - b) < kEpsilon); }); break;
+        case TokenKind::NotEqual: left = arithmetic(left, right, [](double a, double b) { return double(std::abs(a - b) >= kEpsilon); }); break;
+        case TokenKind::LeftAngle: left = arithmetic(left, right, [](double a, double b) { return double(a < b); }); break;
+        case TokenKind::RightAngle: left = arithmetic(left, right, [](double a, double b) { return double(a > b); }); break;
+        case TokenKind::LessEqual: left = arithmetic(left, right, [](double a, double b) { return double(a <= b); }); break;
+        default: left = arithmetic(left, right, [](double a, double b) { return double(a >= b); }); break;
+        }
+    }
+}
 
 Value Parser::parseAdditive() {
     Value left = parseMultiplicative();
     for (;;) {
-        if (accept(TokenKind::Plus)) left = combine(left, parseMultiplicative(), add);
-        else if (accept(TokenKind::Minus)) left = combine(left, parseMultiplicative(), subtract);
-        else return left;
+        const TokenKind kind = peekOperator().kind;
+        if (kind != TokenKind::Plus && kind != TokenKind::Minus) return left;
+        const Token op = takeRaw();
+        const Value right = parseMultiplicative();
+        if (!left.isNumeric() || !right.isNumeric())
+            throw SceneError(op.location, "cannot apply '" + op.text + "' to a " + left.kindName() + " and a " +
+                                              right.kindName());
+        left = kind == TokenKind::Plus ? arithmetic(left, right, [](double a, double b) { return a + b; })
+                                       : arithmetic(left, right, [](double a, double b) { return a - b; });
     }
 }
 
 Value Parser::parseMultiplicative() {
     Value left = parseUnary();
     for (;;) {
-        if (accept(TokenKind::Star)) {
-            left = combine(left, parseUnary(), multiply);
-        } else if (peek().is(TokenKind::Slash)) {
-            const Token slash = take();
-            const Value right = parseUnary();
-            if (right.kind == Value::Kind::Float && right.number == 0)
-                throw SceneError(slash.location, "division by zero");
-            left = combine(left, right, divide);
-        } else {
-            return left;
-        }
+        const TokenKind kind = peekOperator().kind;
+        if (kind != TokenKind::Star && kind != TokenKind::Slash) return left;
+        const Token op = takeRaw();
+        const Value right = parseUnary();
+        if (!left.isNumeric() || !right.isNumeric())
+            throw SceneError(op.location, "cannot apply '" + op.text + "' to a " + left.kindName() + " and a " +
+                                              right.kindName());
+        // POV-Ray lets a division by zero give infinity, with a warning.
+        if (kind == TokenKind::Slash && right.isFloat() && right.number() == 0.0)
+            warn(op.location, "division by zero");
+        // Whatever the sign of the dividend, POV-Ray's division by zero gives +infinity.
+        left = kind == TokenKind::Star ? arithmetic(left, right, [](double a, double b) { return a * b; })
+                                       : arithmetic(left, right, [](double a, double b) {
+                                             return b == 0.0 ? HUGE_VAL : a / b;
+                                         });
     }
 }
 
 Value Parser::parseUnary() {
-    if (accept(TokenKind::Minus)) return combine(Value::fromFloat(0), parseUnary(), subtract);
-    if (accept(TokenKind::Plus)) return parseUnary();
-    return parsePrimary();
+    const Token& token = peek();
+    if (token.is(TokenKind::Minus) || token.is(TokenKind::Plus) || token.is(TokenKind::Bang)) {
+        const Token op = take();
+        const Value operand = parseUnary();
+        if (!operand.isNumeric()) throw SceneError(op.location, "cannot apply '" + op.text + "' to a " + operand.kindName());
+        if (op.is(TokenKind::Plus)) return operand;
+        if (op.is(TokenKind::Bang)) return truth(!isTrue(operand.asVector()[0]));
+        return arithmetic(Value(0.0), operand, [](double a, double b) { return a - b; });
+    }
+    return parsePostfix();
+}
+
+Value Parser::parsePostfix() {
+    Value value = parsePrimary();
+    while (peekOperator().is(TokenKind::Dot)) {
+        const Token dot = takeRaw();
+        const Token member = take();
+        if (!value.isNumeric()) throw SceneError(dot.location, "a " + value.kindName() + " has no components");
+        if (member.is(Keyword::Gray)) {
+            const ColorValue c = value.asColor();
+            value = Value(c.channels[0] * 0.297 + c.channels[1] * 0.589 + c.channels[2] * 0.114);
+            continue;
+        }
+        const auto index = member.is(TokenKind::Keyword) ? componentIndex(member.keyword, value.isColor()) : std::nullopt;
+        if (!index) unexpected(member, "a component (.x .y .z .t .u .v .red .green .blue .filter .transmit .gray)");
+        if (value.isColor()) {
+            value = Value(value.color().channels[*index]);
+        } else {
+            const VectorValue v = value.asVector(value.isVector() ? value.vector().size : 3);
+            if (*index >= v.size)
+                throw SceneError(member.location, "a " + std::to_string(v.size) + "-component vector has no ." + member.text);
+            value = Value(v[*index]);
+        }
+    }
+    return value;
 }
 
 Value Parser::parsePrimary() {
-    const Token token = take();
-    switch (token.kind) {
-    case TokenKind::Number: return Value::fromFloat(token.number);
+    const Token& next = peek();
+    switch (next.kind) {
+    case TokenKind::Number: return Value(take().number);
+    case TokenKind::String: return Value(take().text);
     case TokenKind::LeftParen: {
+        take();
+        const int savedInside = insideVector_;
+        insideVector_ = 0;  // inside parentheses a '>' compares again
         Value inner = parseExpression();
+        insideVector_ = savedInside;
         expect(TokenKind::RightParen, "to close the parenthesis");
         return inner;
     }
-    case TokenKind::LeftAngle: tokens_.unget(token); return parseVectorLiteral();
+    case TokenKind::LeftAngle: return parseVectorLiteral();
     case TokenKind::Identifier: {
-        const auto found = symbols_.find(token.text);
-        if (found == symbols_.end()) throw SceneError(token.location, "undeclared identifier '" + token.text + "'");
-        return found->second;
+        const Token name = take();
+        return parseIdentifierValue(name);
     }
-    case TokenKind::Keyword:
-        switch (token.keyword) {
-        case Keyword::X: return Value::fromVector({1, 0, 0});
-        case Keyword::Y: return Value::fromVector({0, 1, 0});
-        case Keyword::Z: return Value::fromVector({0, 0, 1});
-        case Keyword::Pi: return Value::fromFloat(M_PI);
-        case Keyword::Clock: return symbols_.at("clock");
-        case Keyword::ImageWidth: return Value::fromFloat(imageWidth_);
-        case Keyword::ImageHeight: return Value::fromFloat(imageHeight_);
-        case Keyword::Color:
-        case Keyword::Colour:
-        case Keyword::Rgb:
-        case Keyword::Rgbf:
-        case Keyword::Rgbt:
-        case Keyword::Rgbft:
-        case Keyword::Red:
-        case Keyword::Green:
-        case Keyword::Blue:
-        case Keyword::Filter:
-        case Keyword::Transmit: tokens_.unget(token); return Value::fromColor(parseColor());
-        default: break;
+    case TokenKind::Keyword: break;
+    default: unexpected(next, "a number, vector, string or identifier");
+    }
+
+    const Keyword keyword = next.keyword;
+    switch (keyword) {
+    case Keyword::X: take(); return Value(VectorValue{{1, 0, 0, 0, 0}, 3});
+    case Keyword::Y: take(); return Value(VectorValue{{0, 1, 0, 0, 0}, 3});
+    case Keyword::Z: take(); return Value(VectorValue{{0, 0, 1, 0, 0}, 3});
+    case Keyword::T: take(); return Value(VectorValue{{0, 0, 0, 1, 0}, 4});
+    case Keyword::U: take(); return Value(VectorValue{{1, 0, 0, 0, 0}, 2});
+    case Keyword::V: take(); return Value(VectorValue{{0, 1, 0, 0, 0}, 2});
+    case Keyword::Pi: take(); return Value(M_PI);
+    case Keyword::Tau: take(); return Value(2.0 * M_PI);
+    case Keyword::True: case Keyword::Yes: case Keyword::On: take(); return Value(1.0);
+    case Keyword::False: case Keyword::No: case Keyword::Off: take(); return Value(0.0);
+    case Keyword::Clock: take(); return Value(options_.clock);
+    case Keyword::ClockDelta: take(); return Value(0.0);
+    case Keyword::ClockOn: take(); return Value(0.0);
+    case Keyword::FrameNumber: case Keyword::InitialFrame: case Keyword::FinalFrame: take(); return Value(0.0);
+    case Keyword::InitialClock: case Keyword::FinalClock: take(); return Value(0.0);
+    case Keyword::InputFileName: take(); return Value(options_.inputFileName);
+    case Keyword::ImageWidth: take(); return Value(double(options_.imageWidth));
+    case Keyword::ImageHeight: take(); return Value(double(options_.imageHeight));
+    // Without #version, POV-Ray 3.7 reports 3.7 here although it parses as 3.62 would.
+    case Keyword::Version: take(); return Value(versionGiven_ ? scene_.languageVersion : 3.7);
+    case Keyword::Array: return parseArrayDeclaration();
+    case Keyword::Dimensions: case Keyword::DimensionSize: case Keyword::Defined: {
+        const Token function = take();
+        expect(TokenKind::LeftParen, ("after " + function.text).c_str());
+        if (keyword == Keyword::Defined) {
+            const Token name = takeRaw();
+            expect(TokenKind::RightParen, "to close defined()");
+            return truth(name.is(TokenKind::Identifier) && symbols_.lookup(name.text));
         }
-        reject(token, "a number, vector or identifier");
-    default: unexpected(token, "a number, vector or identifier");
+        const Token name = take();
+        if (!name.is(TokenKind::Identifier)) throw SceneError(name.location, function.text + " needs an array");
+        const Value arrayValue = parseIdentifierValue(name, false);
+        if (arrayValue.kind() != Value::Kind::Array) throw SceneError(name.location, function.text + " needs an array");
+        const ArrayValue& array = *arrayValue.array();
+        double result = double(array.dimensions.size());
+        if (keyword == Keyword::DimensionSize) {
+            expect(TokenKind::Comma, "after the array");
+            const Token where = peek();
+            const double dimension = parseFloat();
+            if (dimension < 1 || dimension > double(array.dimensions.size()))
+                throw SceneError(where.location, "the array has no dimension " + std::to_string(int(dimension)));
+            result = array.dimensions[std::size_t(dimension) - 1];
+        }
+        expect(TokenKind::RightParen, ("to close " + function.text).c_str());
+        return Value(result);
     }
+    default: break;
+    }
+
+    if (const BuiltinSignature* builtin = findBuiltin(keyword)) {
+        const Token function = take();
+        std::vector<Value> arguments;
+        if (builtin->parenthesized) {
+            expect(TokenKind::LeftParen, ("after " + function.text).c_str());
+            while (!peek().is(TokenKind::RightParen)) {
+                arguments.push_back(parseExpression());
+                if (!peek().is(TokenKind::RightParen)) expect(TokenKind::Comma, "between arguments");
+            }
+            // Taken raw: what follows the call is operator position (see peekOperator).
+            takeRaw();
+        }
+        Value result = callBuiltin(keyword, arguments, function.location, builtinContext_);
+        for (auto& warning : builtinContext_.warnings) warnings_.push_back(std::move(warning));
+        builtinContext_.warnings.clear();
+        return result;
+    }
+    reject(take(), "a number, vector, string or identifier");
+}
+
+void Parser::setArrayElement(ArrayValue& array, std::size_t index, Value value, SourceLocation where) {
+    if (array.elementKind && *array.elementKind != value.kind())
+        throw SceneError(where, "this array holds " + std::string(array.elementKind == Value::Kind::Float ? "float" : "other") +
+                                    " values, not a " + value.kindName());
+    array.elementKind = value.kind();
+    array.elements[index] = std::move(value);
+}
+
+Value Parser::parseIdentifierValue(const Token& name, bool copyArrays) {
+    const Symbol* symbol = symbols_.lookup(name.text);
+    if (!symbol || !symbol->value) undeclared(name);
+    const Value* value = &*symbol->value;
+    // Subscripts select elements, through arrays of arrays too: A[i][j], Outer[1][2].
+    while (value->kind() == Value::Kind::Array && peekOperator().is(TokenKind::LeftBracket)) {
+        const ArrayValue& array = *value->array();
+        std::size_t index = 0;
+        for (std::size_t d = 0; d < array.dimensions.size(); ++d) {
+            expect(TokenKind::LeftBracket, "for the next array index");
+            const SourceLocation subscript = peek().location;
+            const double i = std::floor(parseFloat() + 1e-9);
+            expect(TokenKind::RightBracket, "to close the array index");
+            if (i < 0 || i >= array.dimensions[d])
+                throw SceneError(subscript, "array index " + std::to_string(long(i)) + " is out of range 0 to " +
+                                                std::to_string(array.dimensions[d] - 1));
+            index = index * array.dimensions[d] + std::size_t(i);
+        }
+        if (!array.elements[index])
+            throw SceneError(name.location, "element of array '" + name.text + "' is not initialised");
+        value = &*array.elements[index];
+    }
+    // A whole array is a value: `#declare B = A;` copies it.
+    if (value->kind() == Value::Kind::Array && copyArrays) return Value(std::make_shared<ArrayValue>(*value->array()));
+    return *value;
+}
+
+Value Parser::parseArrayDeclaration() {
+    take();
+    std::vector<int> sizes;
+    while (peek().is(TokenKind::LeftBracket)) {
+        const Token open = take();
+        const double size = parseFloat();
+        expect(TokenKind::RightBracket, "to close the array size");
+        if (size < 1) throw SceneError(open.location, "an array dimension must be at least 1");
+        sizes.push_back(int(size));
+    }
+    if (sizes.empty()) unexpected(peek(), "'[' and the array's size");
+    auto array = std::make_shared<ArrayValue>(sizes);
+    if (peek().is(TokenKind::LeftBrace)) {
+        // Nested braces, one level per dimension, each with exactly that dimension's count.
+        std::size_t next = 0;
+        std::function<void(std::size_t)> fill = [&](std::size_t dimension) {
+            const Token open = expect(TokenKind::LeftBrace, "to start the array's initialiser");
+            for (int i = 0; i < sizes[dimension]; ++i) {
+                if (dimension + 1 < sizes.size()) fill(dimension + 1);
+                else {
+                    const SourceLocation where = peek().location;
+                    setArrayElement(*array, next++, parseRValue(), where);
+                }
+                if (i + 1 < sizes[dimension]) expect(TokenKind::Comma, "between array elements");
+            }
+            accept(TokenKind::Comma);
+            if (!peek().is(TokenKind::RightBrace))
+                throw SceneError(peek().location, "too many elements in the array initialiser (this dimension has " +
+                                                      std::to_string(sizes[dimension]) + ")");
+            take();
+            (void)open;
+        };
+        fill(0);
+    }
+    return Value(array);
 }
 
 Value Parser::parseVectorLiteral() {
-    const Token open = expect(TokenKind::LeftAngle, "to start a vector");
+    const Token open = take();
     std::vector<double> components;
+    ++insideVector_;
     do {
-        // Inside < >, a '>' ends the vector rather than comparing, so parse below comparisons.
-        components.push_back(parseAdditive().number);
+        const SourceLocation where = peek().location;
+        const Value component = parseExpression();
+        if (!component.isFloat()) throw SceneError(where, "a vector's components must be floats");
+        components.push_back(component.number());
     } while (accept(TokenKind::Comma));
+    --insideVector_;
     expect(TokenKind::RightAngle, "to close the vector");
-    switch (components.size()) {
-    case 3: return Value::fromVector({components[0], components[1], components[2]});
-    case 4:
-    case 5: {
-        Color c{{components[0], components[1], components[2]}, components[3], components.size() == 5 ? components[4] : 0};
-        Value v = Value::fromColor(c);
-        v.kind = Value::Kind::Vector;
-        return v;
-    }
-    default:
-        throw SceneError(open.location, "a vector needs 3 to 5 components, this one has " +
-                                            std::to_string(components.size()));
-    }
+    if (components.size() < 2 || components.size() > 5)
+        throw SceneError(open.location, "a vector has 2 to 5 components, this one has " + std::to_string(components.size()));
+    VectorValue v;
+    v.size = int(components.size());
+    for (std::size_t i = 0; i < components.size(); ++i) v[int(i)] = components[i];
+    return Value(v);
 }
 
-// color [rgb <r,g,b> | rgbf <..> | rgbt <..> | rgbft <..> | expression] [red f] [green f] [blue f] ...
-Color Parser::parseColor() {
+// COLOR: [color] ( rgb V | rgbf V | rgbt V | rgbft V | srgb... | EXPRESSION ) [red F] [green F] ...
+ColorValue Parser::parseColorBody() {
     accept(Keyword::Color) || accept(Keyword::Colour);
-    Color color;
+    ColorValue color;
     bool any = false;
     for (;;) {
         const Token& token = peek();
-        if (!token.is(TokenKind::Keyword)) {
-            if (any) return color;
-            break;
-        }
+        if (!token.is(TokenKind::Keyword)) break;
         const Keyword keyword = token.keyword;
-        if (keyword == Keyword::Rgb || keyword == Keyword::Rgbf || keyword == Keyword::Rgbt || keyword == Keyword::Rgbft) {
-            take();
-            const Value v = parseExpression();
-            color.rgb = v.vector;
-            if (keyword == Keyword::Rgbf) color.filter = v.color.filter;
-            if (keyword == Keyword::Rgbt) color.transmit = v.color.filter;  // the 4th component
-            if (keyword == Keyword::Rgbft) {
-                color.filter = v.color.filter;
-                color.transmit = v.color.transmit;
-            }
-        } else if (keyword == Keyword::Red) {
-            take();
-            color.rgb.r = parseFloat();
-        } else if (keyword == Keyword::Green) {
-            take();
-            color.rgb.g = parseFloat();
-        } else if (keyword == Keyword::Blue) {
-            take();
-            color.rgb.b = parseFloat();
-        } else if (keyword == Keyword::Filter) {
-            take();
-            color.filter = parseFloat();
-        } else if (keyword == Keyword::Transmit) {
-            take();
-            color.transmit = parseFloat();
-        } else {
-            if (any) return color;
-            break;
+        const bool isSrgb = keyword == Keyword::Srgb || keyword == Keyword::Srgbf || keyword == Keyword::Srgbt ||
+                            keyword == Keyword::Srgbft;
+        int components = 0;  // how many the keyword reads: 3 rgb, 4 rgbf/rgbt, 5 rgbft
+        switch (keyword) {
+        case Keyword::Rgb: case Keyword::Srgb: components = 3; break;
+        case Keyword::Rgbf: case Keyword::Rgbt: case Keyword::Srgbf: case Keyword::Srgbt: components = 4; break;
+        case Keyword::Rgbft: case Keyword::Srgbft: components = 5; break;
+        default: break;
         }
-        any = true;
+        if (components > 0) {
+            take();
+            const VectorValue v = parseExpression().asVector(components);
+            for (int i = 0; i < 3; ++i) color.channels[i] = v[i];
+            if (keyword == Keyword::Rgbf || keyword == Keyword::Srgbf) color.channels[3] = v[3];
+            if (keyword == Keyword::Rgbt || keyword == Keyword::Srgbt) color.channels[4] = v[3];
+            if (keyword == Keyword::Rgbft || keyword == Keyword::Srgbft) color.channels[3] = v[3], color.channels[4] = v[4];
+            if (isSrgb) {
+                // sRGB-encoded values, decoded to the linear values POV-Ray works in.
+                for (int i = 0; i < 3; ++i) {
+                    const double c = color.channels[i];
+                    color.channels[i] = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+                }
+            }
+            any = true;
+            continue;
+        }
+        int channel = -1;
+        switch (keyword) {
+        case Keyword::Red: channel = 0; break;
+        case Keyword::Green: channel = 1; break;
+        case Keyword::Blue: channel = 2; break;
+        case Keyword::Filter: channel = 3; break;
+        case Keyword::Transmit: channel = 4; break;
+        default: break;
+        }
+        if (channel >= 0) {
+            take();
+            color.channels[channel] = parseFloat();
+            any = true;
+            continue;
+        }
+        if (keyword == Keyword::Gray) {
+            take();
+            const double g = parseFloat();
+            color.channels[0] = color.channels[1] = color.channels[2] = g;
+            any = true;
+            continue;
+        }
+        break;
     }
-    return parseExpression().color;
+    if (any) return color;
+    // A colour expression: an identifier, a vector, a float; modifiers such as `filter 0.5` may follow.
+    color = parseExpression().asColor();
+    for (;;) {
+        const Token& token = peekOperator();
+        int channel = -1;
+        if (token.is(Keyword::Red)) channel = 0;
+        else if (token.is(Keyword::Green)) channel = 1;
+        else if (token.is(Keyword::Blue)) channel = 2;
+        else if (token.is(Keyword::Filter)) channel = 3;
+        else if (token.is(Keyword::Transmit)) channel = 4;
+        if (channel < 0) return color;
+        takeRaw();
+        color.channels[channel] = parseFloat();
+    }
 }
+
+Color Parser::parseColor() { return parseColorBody().toColor(); }
 
 double Parser::parseFloat() {
-    const Token& first = peek();
-    const SourceLocation where = first.location;
+    const SourceLocation where = peek().location;
     const Value v = parseExpression();
-    if (v.kind != Value::Kind::Float) throw SceneError(where, "expected a float, found a vector or colour");
-    return v.number;
+    if (!v.isFloat()) throw SceneError(where, "expected a float, found a " + v.kindName());
+    return v.number();
 }
 
-glm::dvec3 Parser::parseVector() { return parseExpression().vector; }
+glm::dvec3 Parser::parseVector() {
+    const SourceLocation where = peek().location;
+    const Value v = parseExpression();
+    if (!v.isNumeric()) throw SceneError(where, "expected a vector, found a " + v.kindName());
+    return v.asVector(3).xyz();
+}
+
+std::string Parser::parseString() {
+    const SourceLocation where = peek().location;
+    const Value v = parseExpression();
+    if (!v.isString()) throw SceneError(where, "expected a string, found a " + v.kindName());
+    return v.string();
+}
 
 }  // namespace povtrace

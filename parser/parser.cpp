@@ -1,5 +1,7 @@
 #include "parser/parser.h"
 
+#include "parser/array.h"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -12,20 +14,71 @@ ParseResult parseScene(SourceManager& sources, FileId file, const ParseOptions& 
 }
 
 Parser::Parser(SourceManager& sources, FileId file, const ParseOptions& options)
-    : tokens_(sources, file, options.libraryPaths),
-      imageWidth_(options.imageWidth),
-      imageHeight_(options.imageHeight) {
-    for (const auto& [name, number] : options.declarations) symbols_[name] = Value::fromFloat(number);
-    symbols_["clock"] = Value::fromFloat(options.clock);
+    : tokens_(sources, file, options.libraryPaths), options_(options) {
+    for (const auto& [name, value] : options.declarations) {
+        // As POV-Ray: the first Declare= of a name wins.
+        if (symbols_.lookup(name)) continue;
+        Symbol symbol;
+        symbol.value = value;
+        symbols_.declare(name, std::move(symbol));
+    }
+    // file_exists looks where #include looks.
+    builtinContext_.fileExists = [this](const std::string& name) {
+        const auto path = tokens_.resolve(name);
+        std::error_code ignored;
+        return !path.empty() && std::filesystem::is_regular_file(path, ignored);
+    };
+    // An included file's #local identifiers end with the file.
+    tokens_.onFileEnd([this] { symbols_.closeScope(); });
 }
 
 ParseResult Parser::run() {
     while (!peek().is(TokenKind::EndOfFile)) parseStatement();
+    if (!controls_.empty()) {
+        static constexpr const char* names[] = {"#if", "#switch", "#while", "#for", "macro call"};
+        throw SceneError(controls_.back().opened,
+                         std::string("this ") + names[int(controls_.back().kind)] + " has no #end");
+    }
     return {std::move(scene_), std::move(warnings_)};
 }
 
 // ---------------------------------------------------------------------------------------------------
-// Token helpers
+// Token access
+
+const Token& Parser::peek() {
+    for (;;) {
+        const Token& token = tokens_.peek();
+        if (token.is(TokenKind::Directive)) {
+            executeDirective();
+            continue;
+        }
+        if (token.is(TokenKind::Identifier)) {
+            const Symbol* symbol = symbols_.lookup(token.text);
+            if (symbol && symbol->macro) {
+                auto macro = symbol->macro;
+                const Token name = takeRaw();
+                invokeMacro(name, std::move(macro));
+                continue;
+            }
+        }
+        return tokens_.peek();
+    }
+}
+
+const Token& Parser::peekOperator() {
+    for (;;) {
+        const Token& token = tokens_.peek();
+        const bool endsMacro = token.isDirective(Keyword::End) && !controls_.empty() &&
+                               controls_.back().kind == Control::Kind::Macro;
+        if (!endsMacro) return token;
+        executeDirective();
+    }
+}
+
+Token Parser::take() {
+    peek();
+    return takeRaw();
+}
 
 bool Parser::accept(TokenKind kind) {
     if (!peek().is(kind)) return false;
@@ -78,18 +131,36 @@ bool beginsStatement(Keyword keyword) {
 
 }  // namespace
 
+bool Parser::beginsColor(Keyword keyword) {
+    switch (keyword) {
+    case Keyword::Color: case Keyword::Colour: case Keyword::Rgb: case Keyword::Rgbf: case Keyword::Rgbt:
+    case Keyword::Rgbft: case Keyword::Srgb: case Keyword::Srgbf: case Keyword::Srgbt: case Keyword::Srgbft:
+    case Keyword::Red: case Keyword::Green: case Keyword::Blue: case Keyword::Filter: case Keyword::Transmit:
+    case Keyword::Gray:
+        return true;
+    default: return false;
+    }
+}
+
 void Parser::reject(const Token& token, const std::string& expected) {
     if (token.is(TokenKind::Keyword) && !beginsStatement(token.keyword))
         throw SceneError(token.location, "'" + token.text + "' is not supported yet");
+    if (token.is(TokenKind::Identifier) && !symbols_.lookup(token.text)) undeclared(token);
     unexpected(token, expected);
 }
 
 void Parser::rejectStatement(const Token& token) {
     if (token.is(TokenKind::Keyword) && beginsStatement(token.keyword))
         throw SceneError(token.location, "'" + token.text + "' is not supported yet");
-    if (token.is(TokenKind::Identifier))
-        throw SceneError(token.location, "undeclared identifier '" + token.text + "'");
+    if (token.is(TokenKind::Identifier) && !symbols_.lookup(token.text)) undeclared(token);
     unexpected(token, "an object, camera, light_source or directive");
+}
+
+void Parser::undeclared(const Token& token) {
+    std::string message = "undeclared identifier '" + token.text + "'";
+    if (const auto suggestion = closestName(token.text, symbols_.visibleNames()))
+        message += "; did you mean '" + *suggestion + "'?";
+    throw SceneError(token.location, message);
 }
 
 void Parser::warn(SourceLocation where, std::string message) {
@@ -99,62 +170,89 @@ void Parser::warn(SourceLocation where, std::string message) {
 // ---------------------------------------------------------------------------------------------------
 // Statements
 
+bool Parser::beginsObject(const Token& token) const {
+    return token.is(Keyword::Sphere) || token.is(Keyword::Plane) || token.is(Keyword::Object);
+}
+
 void Parser::parseStatement() {
     const Token& token = peek();
-    if (token.is(TokenKind::Directive)) return parseDirective();
+    if (beginsObject(token)) {
+        SceneObject object = parseObject();
+        scene_.objects.push_back(std::move(object));
+        return;
+    }
     if (token.is(TokenKind::Keyword)) {
         switch (token.keyword) {
         case Keyword::Camera: return parseCamera();
-        case Keyword::LightSource: return parseLightSource();
-        case Keyword::Sphere:
-        case Keyword::Plane: return parseObject();
+        case Keyword::LightSource: scene_.lights.push_back(parseLightSource()); return;
         case Keyword::Background: return parseBackground();
         case Keyword::GlobalSettings: return parseGlobalSettings();
         default: break;
         }
     }
-    rejectStatement(token);
+    rejectStatement(take());
 }
 
-void Parser::parseDirective() {
-    const Token directive = take();
-    switch (directive.keyword) {
-    case Keyword::Version: {
-        const double version = parseFloat();
-        accept(TokenKind::Semicolon);
-        scene_.languageVersion = version;
-        versionGiven_ = true;
-        return;
-    }
-    case Keyword::Include: {
-        const Token name = expect(TokenKind::String, "(the file name) after #include");
-        tokens_.include(name.text, name.location);
-        return;
-    }
-    case Keyword::Declare:
-    case Keyword::Local: {
-        const Token name = take();
-        if (!name.is(TokenKind::Identifier)) {
-            if (name.is(TokenKind::Keyword))
-                throw SceneError(name.location, "cannot redeclare reserved word '" + name.text + "'");
-            unexpected(name, "an identifier after " + directive.text);
+Value Parser::parseRValue() {
+    const Token& next = peek();
+    if (beginsObject(next)) return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseObject()}));
+    if (next.is(TokenKind::Keyword)) {
+        switch (next.keyword) {
+        case Keyword::LightSource:
+            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseLightSource()}));
+        case Keyword::Texture: {
+            Texture texture = defaultTexture_;
+            parseTexture(texture);
+            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{texture}));
         }
-        expect(TokenKind::Equal, "after the identifier");
-        symbols_[name.text] = parseExpression();
-        accept(TokenKind::Semicolon);
-        return;
+        case Keyword::Pigment: {
+            Pigment pigment = defaultTexture_.pigment;
+            parsePigment(pigment);
+            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{pigment}));
+        }
+        case Keyword::Finish: {
+            Finish finish = defaultTexture_.finish;
+            parseFinish(finish);
+            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{finish}));
+        }
+        case Keyword::Camera: {
+            const Camera saved = scene_.camera;
+            parseCamera();
+            Camera camera = scene_.camera;
+            scene_.camera = saved;
+            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{camera}));
+        }
+        default: break;
+        }
+        if (beginsStatement(next.keyword)) reject(take(), "a value");
+        if (beginsColor(next.keyword)) return Value(parseColorBody());
     }
-    default:
-        throw SceneError(directive.location, "'" + directive.text + "' is not supported yet");
-    }
+    return parseExpression();
 }
+
+namespace {
+
+// The declared thing of type T that `name` names, or nullptr.
+template <typename T>
+const T* declared(const Symbol* symbol) {
+    if (!symbol || !symbol->value || symbol->value->kind() != Value::Kind::Thing) return nullptr;
+    return std::get_if<T>(&symbol->value->thing()->thing);
+}
+
+}  // namespace
 
 void Parser::parseCamera() {
     take();
     expect(TokenKind::LeftBrace, "after 'camera'");
+    Camera& camera = scene_.camera;
+    if (peek().is(TokenKind::Identifier)) {
+        const Token name = take();
+        const Camera* base = declared<Camera>(symbols_.lookup(name.text));
+        if (!base) throw SceneError(name.location, "'" + name.text + "' is not a camera");
+        camera = *base;
+    }
     // POV-Ray 3.5 and later apply camera items in a fixed order, whatever order the scene writes them in:
     // right, direction, angle, up, sky, location, then look_at.
-    Camera& camera = scene_.camera;
     std::optional<double> angle;
     std::optional<glm::dvec3> lookAt;
     for (;;) {
@@ -175,8 +273,7 @@ void Parser::parseCamera() {
             if (*angle >= 180) throw SceneError(token.location, "viewing angle has to be smaller than 180 degrees");
             break;
         }
-        default:
-            reject(token, "a camera item or '}'");
+        default: reject(token, "a camera item or '}'");
         }
     }
     if (angle && *angle > 0) {
@@ -205,26 +302,49 @@ void Parser::parseCamera() {
     }
 }
 
-void Parser::parseLightSource() {
+LightSource Parser::parseLightSource() {
     take();
     expect(TokenKind::LeftBrace, "after 'light_source'");
     LightSource light;
-    light.position = parseVector();
-    acceptComma();
-    light.color = parseColor();
+    if (peek().is(TokenKind::Identifier)) {
+        const Symbol* symbol = symbols_.lookup(peek().text);
+        if (const LightSource* base = declared<LightSource>(symbol)) {
+            take();
+            light = *base;
+        }
+    }
+    if (!peek().is(TokenKind::RightBrace)) {
+        light.position = parseVector();
+        acceptComma();
+        light.color = parseColor();
+    }
     for (;;) {
         const Token token = take();
         if (token.is(TokenKind::RightBrace)) break;
         reject(token, "a light_source item or '}'");
     }
-    scene_.lights.push_back(light);
+    return light;
 }
 
-void Parser::parseObject() {
+SceneObject Parser::parseObject() {
     SceneObject object;
-    object.shape = peek().is(Keyword::Sphere) ? parseSphere() : parsePlane();
+    object.texture = defaultTexture_;
+    const Token& first = peek();
+    if (first.is(Keyword::Object)) {
+        take();
+        expect(TokenKind::LeftBrace, "after 'object'");
+        const Token name = take();
+        if (!name.is(TokenKind::Identifier)) unexpected(name, "the name of a declared object");
+        const Symbol* symbol = symbols_.lookup(name.text);
+        if (!symbol) undeclared(name);
+        const SceneObject* base = declared<SceneObject>(symbol);
+        if (!base) throw SceneError(name.location, "'" + name.text + "' is a " + symbol->value->kindName() + ", not an object");
+        object = *base;
+    } else {
+        object.shape = first.is(Keyword::Sphere) ? parseSphere() : parsePlane();
+    }
     parseObjectModifiers(object);
-    scene_.objects.push_back(std::move(object));
+    return object;
 }
 
 Shape Parser::parseSphere() {
@@ -255,14 +375,16 @@ Shape Parser::parsePlane() {
 
 void Parser::parseObjectModifiers(SceneObject& object) {
     for (;;) {
-        const Token token = take();
-        if (token.is(TokenKind::RightBrace)) return;
+        const Token& token = peek();
+        if (token.is(TokenKind::RightBrace)) {
+            take();
+            return;
+        }
         switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
-        case Keyword::Pigment: tokens_.unget(token); parsePigment(object.texture.pigment); break;
-        case Keyword::Finish: tokens_.unget(token); parseFinish(object.texture.finish); break;
-        case Keyword::Texture: tokens_.unget(token); parseTexture(object.texture); break;
-        default:
-            reject(token, "an object modifier or '}'");
+        case Keyword::Pigment: parsePigment(object.texture.pigment); break;
+        case Keyword::Finish: parseFinish(object.texture.finish); break;
+        case Keyword::Texture: parseTexture(object.texture); break;
+        default: reject(take(), "an object modifier or '}'");
         }
     }
 }
@@ -270,12 +392,18 @@ void Parser::parseObjectModifiers(SceneObject& object) {
 void Parser::parseTexture(Texture& texture) {
     take();
     expect(TokenKind::LeftBrace, "after 'texture'");
+    if (peek().is(TokenKind::Identifier)) {
+        const Token name = take();
+        const Texture* base = declared<Texture>(symbols_.lookup(name.text));
+        if (!base) reject(name, "a texture identifier");
+        texture = *base;
+    }
     for (;;) {
         const Token& token = peek();
         if (token.is(Keyword::Pigment)) parsePigment(texture.pigment);
         else if (token.is(Keyword::Finish)) parseFinish(texture.finish);
         else if (accept(TokenKind::RightBrace)) return;
-        else reject(token, "'pigment', 'finish' or '}'");
+        else reject(take(), "'pigment', 'finish' or '}'");
     }
 }
 
@@ -283,6 +411,14 @@ void Parser::parsePigment(Pigment& pigment) {
     take();
     expect(TokenKind::LeftBrace, "after 'pigment'");
     if (accept(TokenKind::RightBrace)) return;
+    if (peek().is(TokenKind::Identifier)) {
+        if (const Pigment* base = declared<Pigment>(symbols_.lookup(peek().text))) {
+            take();
+            pigment = *base;
+            expect(TokenKind::RightBrace, "to close the pigment");
+            return;
+        }
+    }
     pigment.color = parseColor();
     expect(TokenKind::RightBrace, "to close the pigment");
 }
@@ -290,14 +426,19 @@ void Parser::parsePigment(Pigment& pigment) {
 void Parser::parseFinish(Finish& finish) {
     take();
     expect(TokenKind::LeftBrace, "after 'finish'");
+    if (peek().is(TokenKind::Identifier)) {
+        const Token name = take();
+        const Finish* base = declared<Finish>(symbols_.lookup(name.text));
+        if (!base) reject(name, "a finish identifier");
+        finish = *base;
+    }
     for (;;) {
         const Token token = take();
         if (token.is(TokenKind::RightBrace)) return;
         switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
         case Keyword::Ambient: finish.ambient = parseColor().rgb.r; break;
         case Keyword::Diffuse: finish.diffuse = parseFloat(); break;
-        default:
-            reject(token, "a finish item or '}'");
+        default: reject(token, "a finish item or '}'");
         }
     }
 }
@@ -318,8 +459,7 @@ void Parser::parseGlobalSettings() {
         switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
         case Keyword::AssumedGamma: scene_.globals.assumedGamma = parseFloat(); break;
         case Keyword::AmbientLight: scene_.globals.ambientLight = parseColor().rgb; break;
-        default:
-            reject(token, "a global setting or '}'");
+        default: reject(token, "a global setting or '}'");
         }
     }
 }

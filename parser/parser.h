@@ -1,15 +1,20 @@
 #pragma once
-// The recursive-descent parser for POV-Ray SDL: reads tokens, evaluates directives and expressions as
-// it goes (as POV-Ray does), and fills a Scene. One member function per grammar rule.
+// The recursive-descent parser for POV-Ray SDL. Like POV-Ray it is an interpreter: directives run
+// as they are read (between any two tokens), identifiers are evaluated when used, macros and loops
+// re-read their text, and the scene model fills as statements complete. One member function per
+// grammar rule; directives live in directives.cpp, expressions in expressions.cpp.
 
 #include "lexer/diagnostic.h"
 #include "lexer/source.h"
+#include "parser/builtins.h"
+#include "parser/declared.h"
+#include "parser/symbols.h"
 #include "parser/token_stream.h"
 #include "parser/value.h"
 #include "scene/scene.h"
 
 #include <filesystem>
-#include <map>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,11 +22,14 @@ namespace povtrace {
 
 struct ParseOptions {
     std::vector<std::filesystem::path> libraryPaths;  // searched for #include, after the scene's folder
-    // Identifiers declared before the scene is read (POV-Ray's Declare=Name=Value); values are floats.
-    std::vector<std::pair<std::string, double>> declarations;
+    // Identifiers declared before the scene is read (POV-Ray's Declare=Name=Value).
+    std::vector<std::pair<std::string, Value>> declarations;
     double clock = 0.0;
-    int imageWidth = 160;   // image_width and image_height, as the scene sees them
+    std::string inputFileName;  // input_file_name, as the scene sees it
+    int imageWidth = 160;  // image_width and image_height, as the scene sees them
     int imageHeight = 120;
+    // Where #debug, #render and #statistics text goes (POV-Ray prints it on the console as it parses).
+    std::function<void(const std::string&)> debugOutput;
 };
 
 struct ParseResult {
@@ -38,16 +46,18 @@ public:
     ParseResult run();
 
 private:
-    // Statements
+    // ---- Statements (parser.cpp)
     void parseStatement();
-    void parseDirective();
     void parseCamera();
-    void parseLightSource();
-    void parseObject();
+    LightSource parseLightSource();
+    SceneObject parseObject();
     void parseBackground();
     void parseGlobalSettings();
+    bool beginsObject(const Token& token) const;
+    // Colour keywords start a colour only where POV-Ray reads a colour or a #declare's value, never
+    // inside an expression: `C + rgb 1` is an error, and `rgb` takes the whole expression after it.
+    static bool beginsColor(Keyword keyword);
 
-    // Object pieces
     Shape parseSphere();
     Shape parsePlane();
     void parseObjectModifiers(SceneObject& object);
@@ -55,38 +65,108 @@ private:
     void parsePigment(Pigment& pigment);
     void parseFinish(Finish& finish);
 
-    // Expressions, lowest precedence first
+    // ---- Directives (directives.cpp)
+    void executeDirective();
+    void directiveDeclare(const Token& directive, bool isLocal);
+    void directiveIf(const Token& directive, bool negate, bool byDefinition);
+    void directiveElse(const Token& directive);
+    void directiveSwitch(const Token& directive);
+    void directiveCase(const Token& directive);
+    void directiveBreak(const Token& directive);
+    void directiveWhile(const Token& directive);
+    void directiveFor(const Token& directive);
+    void directiveEnd(const Token& directive);
+    void directiveMacro(const Token& directive);
+    void directiveMessage(const Token& directive);
+    void directiveUndef(const Token& directive);
+    void directiveVersion(const Token& directive);
+    void directiveDefault(const Token& directive);
+    void invokeMacro(const Token& name, std::shared_ptr<const MacroDefinition> macro);
+    // Skips raw tokens up to the directive that ends the current branch at this nesting level:
+    // one of `stops` (#else, #elseif, #end, #case...), which is left to be read next.
+    Token skipToBranchEnd(const Token& from, std::initializer_list<Keyword> stops);
+    bool isDefined(const Token& directive);
+    Value parseRValue();  // the right-hand side of #declare: any value, colour or scene thing
+
+    // ---- Expressions (expressions.cpp), lowest precedence first
     Value parseExpression();
+    Value parseConditional();
+    Value parseLogical();
+    Value parseComparison();
     Value parseAdditive();
     Value parseMultiplicative();
     Value parseUnary();
+    Value parsePostfix();
     Value parsePrimary();
     Value parseVectorLiteral();
+    // `copyArrays` false gives a whole array without copying it, for dimensions() and the like.
+    Value parseIdentifierValue(const Token& name, bool copyArrays = true);
+    // Stores `value` as element `index`, checking that it is of the array's kind.
+    void setArrayElement(ArrayValue& array, std::size_t index, Value value, SourceLocation where);
+    Value parseArrayDeclaration();
+    ColorValue parseColorBody();
     Color parseColor();
     double parseFloat();
     glm::dvec3 parseVector();
+    std::string parseString();
+    bool parseCondition();  // a float expression taken as true when not zero
 
-    // Token helpers
-    const Token& peek() { return tokens_.peek(); }
-    Token take() { return tokens_.take(); }
+    // ---- Token access. peek() and take() run directives and expand macros on the way, as POV-Ray's
+    // tokenizer does, so grammar rules never see them; raw...() do not (for directives' own operands).
+    const Token& peek();
+    Token take();
+    const Token& peekRaw() { return tokens_.peek(); }
+    // Where an expression could go on with an operator, the next token is looked at raw: a directive
+    // or macro there cannot be an operator, so the expression ends before it and it runs afterwards.
+    // That keeps `#declare N = N + 1;` assigning before what follows, and `#while (C)` opening its
+    // loop before a macro call that follows the condition. The one exception is the #end of a macro
+    // being expanded, which POV-Ray passes through anywhere: `Sum(1, 2) * 10` goes on after it.
+    const Token& peekOperator();
+    Token takeRaw() { return tokens_.take(); }
     bool accept(TokenKind kind);
     bool accept(Keyword keyword);
     Token expect(TokenKind kind, const char* context);
     void acceptComma() { accept(TokenKind::Comma); }
+    // The ';' that ends a directive, read raw: whatever follows runs only after the directive is done.
+    void acceptSemicolon() {
+        if (peekOperator().is(TokenKind::Semicolon)) takeRaw();
+    }
     [[noreturn]] void unexpected(const Token& token, const std::string& expected);
     // A token that the current rule cannot take. A keyword that POV-Ray would take here is reported as
     // not supported yet; anything else (a statement keyword inside a block usually means a missing
     // '}') as unexpected.
     [[noreturn]] void reject(const Token& token, const std::string& expected);
     [[noreturn]] void rejectStatement(const Token& token);
+    [[noreturn]] void undeclared(const Token& token);
     void warn(SourceLocation where, std::string message);
 
+    // Open #if, #switch, #while, #for and macro calls, innermost last: #end closes the last one.
+    struct Control {
+        enum class Kind { If, Switch, While, For, Macro };
+        Control(Kind k, SourceLocation at, std::size_t depth) : kind(k), opened(at), streamDepth(depth) {}
+
+        Kind kind;
+        SourceLocation opened;
+        std::size_t streamDepth = 0;  // the token stream's depth when it opened
+        SourceLocation loopStart;     // While: the condition; For: the body
+        std::string loopVariable;     // For
+        double loopEnd = 0, loopStep = 1;
+        long iterations = 0;
+        bool caseMatched = false;     // Switch: a case has run, later ones fall through until #break
+        Value switchValue;            // Switch
+        std::size_t scopeDepth = 0;   // Macro: the symbol scope to close
+    };
+
     TokenStream tokens_;
+    SymbolTable symbols_;
+    std::vector<Control> controls_;
     Scene scene_;
     std::vector<Diagnostic> warnings_;
-    std::map<std::string, Value> symbols_;
+    ParseOptions options_;
+    BuiltinContext builtinContext_;
+    Texture defaultTexture_;  // what #default sets: the texture of objects that give none
+    int insideVector_ = 0;    // > 0 while parsing the components of < ... >, where '>' closes
     bool versionGiven_ = false;
-    int imageWidth_, imageHeight_;
 };
 
 }  // namespace povtrace

@@ -5,8 +5,9 @@ add_executable(povtrace_unit_tests
   lexer_test.cpp
   diagnostic_test.cpp
   options_test.cpp
+  builtins_test.cpp
 )
-target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_options GTest::gtest_main)
+target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_options GTest::gtest_main)
 target_compile_definitions(povtrace_unit_tests PRIVATE
   POVTRACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(povtrace_unit_tests DISCOVERY_TIMEOUT 30)
@@ -78,3 +79,47 @@ foreach(scene ${reference_scenes})
   endforeach()
 endforeach()
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/reference)
+
+# ---------------------------------------------------------------------------------------------------
+# Conformance ratchet: every scene of Debian's povray-examples through povtrace and `povtrace compare`
+# at 160x120; fails when any scene does worse than tests/conformance/status.tsv records (parse-error,
+# crash, timeout < renders < close < match). Improvements pass; record them with
+# `tools/conformance/run --update`. See tests/conformance/README.md. POV-Ray's pictures are cached in
+# build/conformance-cache. Exit 77 means the corpus is not installed: the test is skipped.
+add_test(NAME conformance
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/conformance/run --check --jobs 2
+    --povtrace $<TARGET_FILE:povtrace> --cache ${CMAKE_BINARY_DIR}/conformance-cache)
+# PROCESSORS 2: it keeps two cores busy, so that ctest -j does not crowd it into timeouts.
+set_tests_properties(conformance PROPERTIES LABELS conformance TIMEOUT 1200 PROCESSORS 2 SKIP_RETURN_CODE 77)
+
+# ---------------------------------------------------------------------------------------------------
+# Golden tests of the scene language: each tests/golden/<area>/<name>.pov runs through povtrace, and its
+# #debug output (or error position) must match the scene's "// expect" comments, which were taken from
+# POV-Ray 3.7 itself (tests/golden/make_expectations.py; tests/golden/README.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+file(GLOB golden_scenes CONFIGURE_DEPENDS ${GOLDEN}/*/*.pov)
+set(golden_expected_failures_file ${GOLDEN}/expected_failures.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${golden_expected_failures_file})
+file(STRINGS ${golden_expected_failures_file} golden_expected_failures REGEX "^[^#]")
+foreach(scene ${golden_scenes})
+  file(RELATIVE_PATH relative ${GOLDEN} ${scene})
+  string(REGEX REPLACE "\\.pov$" "" name ${relative})
+  string(REPLACE "/" "." name ${name})
+  add_test(NAME golden.${name}
+    COMMAND ${Python3_EXECUTABLE} ${GOLDEN}/run_golden.py --povtrace $<TARGET_FILE:povtrace> ${scene})
+  set_tests_properties(golden.${name} PROPERTIES LABELS golden TIMEOUT 60)
+  foreach(entry ${golden_expected_failures})
+    if(entry MATCHES "^${relative}[ \t]")
+      set_tests_properties(golden.${name} PROPERTIES WILL_FAIL TRUE)
+    endif()
+  endforeach()
+endforeach()
+# The expectations themselves, checked against the real POV-Ray (about 70 s). Its label does not
+# contain "golden", so that `ctest -L golden` leaves it out.
+find_program(POVRAY_EXECUTABLE povray)
+if(POVRAY_EXECUTABLE)
+  add_test(NAME golden_expectations.povray
+    COMMAND ${Python3_EXECUTABLE} ${GOLDEN}/run_golden.py --povray --povray-binary ${POVRAY_EXECUTABLE} ${golden_scenes})
+  set_tests_properties(golden_expectations.povray PROPERTIES LABELS povray_expectations TIMEOUT 900)
+endif()

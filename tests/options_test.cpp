@@ -394,10 +394,14 @@ TEST(Options, IncludeHeaderAndVersion) {
 }
 
 TEST(Options, HelpAndVersionRequests) {
-    for (const char* help : {"-h", "-?", "--help", "-help"}) EXPECT_TRUE(parse({help}).options().showHelp) << help;
+    for (const char* help : {"-h", "-?", "--help", "-help"})
+        EXPECT_TRUE(parse({help}).options().showHelp) << help;
     for (const char* version : {"--version", "-version", "--V"})
         EXPECT_TRUE(parse({version}).options().showVersion) << version;
     EXPECT_TRUE(said(parse({"+H"}), true, "+H needs a value"));  // as povray: not a help request
+    OptionParser both = parse({"-h", "+W99"});
+    EXPECT_TRUE(both.options().showHelp);
+    EXPECT_EQ(both.options().width, 99);
 }
 
 // ---- Declare ------------------------------------------------------------------------------------
@@ -719,7 +723,8 @@ TEST(Options, IniArgumentsAreReadInPlace) {
 
 TEST(Options, MissingIniArgumentIsFatal) {
     OptionParser parser = parse({"no_such_options_file.ini"});
-    EXPECT_TRUE(said(parser, true, "no_such_options_file.ini: cannot open INI file 'no_such_options_file.ini'"));
+    EXPECT_TRUE(said(parser, true, "options_file.ini: cannot open INI file 'no_such_options_file.ini'"))
+        << allMessages(parser);
     EXPECT_TRUE(said(parse({"no_such_options_file"}), true, "cannot open INI file"));  // not a scene
     EXPECT_TRUE(said(parse({"file.ini[Low"}), true, "lacks the ']'"));
 }

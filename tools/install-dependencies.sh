@@ -10,6 +10,7 @@ packages=(
   libtbb-dev                             # the render's work queue across all cores
   libgtest-dev                           # unit tests
   povray povray-includes                 # the reference renderer and the standard include library
+  povray-examples                        # the conformance corpus (tools/conformance/run)
 )
 
 missing=()

@@ -1,0 +1,76 @@
+#pragma once
+// Identifiers and their scopes, as POV-Ray keeps them. There is one global scope; each included
+// file and each macro call opens a local one, closed when the file or call ends.
+//   #local X = ...    sets X in the innermost scope;
+//   #declare X = ...  sets the X that is visible, wherever it lives, or makes a global one.
+// A macro parameter passed a plain identifier shares that identifier's slot (by reference), so a
+// #declare of the parameter inside the macro changes the caller's variable.
+
+#include "lexer/source.h"
+#include "parser/value.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <variant>
+#include <vector>
+
+namespace povtrace {
+
+struct MacroDefinition {
+    struct Parameter {
+        std::string name;  // POV-Ray 3.7 has no optional parameters: every call gives every one
+    };
+    std::string name;
+    std::vector<Parameter> parameters;
+    SourceLocation definedAt;  // the '#macro' directive
+    SourceLocation bodyStart;  // the first token after the parameter list
+};
+
+// What an identifier names: a value (perhaps not yet set, for an out-parameter) or a macro.
+struct Symbol {
+    std::optional<Value> value;
+    std::shared_ptr<const MacroDefinition> macro;
+
+    bool defined() const { return value.has_value() || macro != nullptr; }
+};
+
+using SymbolSlot = std::shared_ptr<Symbol>;
+
+class SymbolTable {
+public:
+    SymbolTable() { scopes_.emplace_back(); }
+
+    // The visible slot for `name`, innermost scope first; nullptr if none.
+    SymbolSlot find(const std::string& name) const;
+    const Symbol* lookup(const std::string& name) const {
+        const SymbolSlot slot = find(name);
+        return slot && slot->defined() ? slot.get() : nullptr;
+    }
+
+    void declare(const std::string& name, Symbol symbol);  // #declare
+    void local(const std::string& name, Symbol symbol);    // #local
+    // Binds `name` in the innermost scope to an existing slot (a by-reference macro parameter).
+    void bind(const std::string& name, SymbolSlot slot);
+    // Removes the visible definition of `name`; false if there was none.
+    bool undefine(const std::string& name);
+
+    void openScope() { scopes_.emplace_back(); }
+    void closeScope() {
+        if (scopes_.size() > 1) scopes_.pop_back();
+    }
+    std::size_t depth() const { return scopes_.size(); }
+
+    // Every visible name, for "did you mean" suggestions.
+    std::vector<std::string> visibleNames() const;
+
+private:
+    using Scope = std::unordered_map<std::string, SymbolSlot>;
+    std::vector<Scope> scopes_;
+};
+
+// The visible name closest to `name` by edit distance, if one is close enough to be a likely typo.
+std::optional<std::string> closestName(const std::string& name, const std::vector<std::string>& candidates);
+
+}  // namespace povtrace
