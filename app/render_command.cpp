@@ -7,6 +7,15 @@
 
 namespace povtrace {
 
+const char* const kUsage = R"(usage: povtrace [switches] [scene.pov] [file.ini ...]
+       povtrace compare scene.pov [switches] [--tolerance T] [--max-fraction F]
+                        [--sheet FILE] [--reference-cache DIR]
+
+Switches are POV-Ray's: +Iscene.pov +Oout.png +W320 +H240 +A0.3 +AM2 +R3 +J -J +WT4 +Lpath
++FN +FN16 +FT +FP +FE +FH +UA +D -D +V -V +P +K1.0 +SR +ER +SC +EC Declare=Name=Value.
+With no scene, povtrace renders its built-in showcase scene.
+)";
+
 std::optional<Options> readOptions(const std::vector<std::string>& arguments) {
     OptionParser parser;
     parser.readDefaultIni();
@@ -27,6 +36,14 @@ void reportFailure(const std::exception& error, const SourceManager& sources) {
 int runRender(const std::vector<std::string>& arguments) {
     const auto options = readOptions(arguments);
     if (!options) return 1;
+    if (options->showVersion) {
+        std::cout << "povtrace 0.1 (reads POV-Ray 3.7 scenes)\n";
+        return 0;
+    }
+    if (options->showHelp) {
+        std::cout << kUsage;
+        return 0;
+    }
     SourceManager sources;
     try {
         const RenderedPicture picture = renderPicture(*options, sources, std::cerr);

@@ -10,6 +10,9 @@
 
 namespace povtrace {
 
+// What -h and --help print.
+extern const char* const kUsage;
+
 // Reads the default INI file and then each argument, printing warnings; nullopt after a fatal problem,
 // which has been printed.
 std::optional<Options> readOptions(const std::vector<std::string>& arguments);

@@ -9,11 +9,11 @@
 namespace povtrace {
 
 struct DeclaredThing {
-    std::variant<SceneObject, LightSource, Texture, Pigment, Finish, Camera> thing;
+    std::variant<SceneObject, LightSource, Texture, Pigment, Finish, Camera, Transform> thing;
 
     // "object", "light_source", "texture", ...: what a message calls it.
     std::string kindName() const {
-        static constexpr const char* names[] = {"object", "light_source", "texture", "pigment", "finish", "camera"};
+        static constexpr const char* names[] = {"object", "light_source", "texture", "pigment", "finish", "camera", "transform"};
         return names[thing.index()];
     }
 };

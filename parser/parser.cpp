@@ -215,6 +215,10 @@ Value Parser::parseRValue() {
             parseFinish(finish);
             return Value(std::make_shared<const DeclaredThing>(DeclaredThing{finish}));
         }
+        case Keyword::Transform: {
+            take();
+            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseTransformBlock()}));
+        }
         case Keyword::Camera: {
             const Camera saved = scene_.camera;
             parseCamera();
@@ -255,7 +259,9 @@ void Parser::parseCamera() {
     // right, direction, angle, up, sky, location, then look_at.
     std::optional<double> angle;
     std::optional<glm::dvec3> lookAt;
+    Transform transform;
     for (;;) {
+        if (parseTransformItem(transform)) continue;
         const Token token = take();
         if (token.is(TokenKind::RightBrace)) break;
         switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
@@ -300,6 +306,11 @@ void Parser::parseCamera() {
         camera.right *= handedness > 0 ? rightLength : -rightLength;
         camera.up *= upLength;
     }
+    // Transformations move the finished camera, whatever their place among the items.
+    camera.location = transform.point(camera.location);
+    camera.direction = transform.direction(camera.direction);
+    camera.right = transform.direction(camera.right);
+    camera.up = transform.direction(camera.up);
 }
 
 LightSource Parser::parseLightSource() {
@@ -318,11 +329,39 @@ LightSource Parser::parseLightSource() {
         acceptComma();
         light.color = parseColor();
     }
+    Transform transform;
     for (;;) {
+        if (parseTransformItem(transform)) continue;
         const Token token = take();
         if (token.is(TokenKind::RightBrace)) break;
-        reject(token, "a light_source item or '}'");
+        switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
+        // Items the renderer does not follow yet: read, and reported once.
+        case Keyword::Shadowless: case Keyword::Spotlight: case Keyword::Cylinder: case Keyword::Parallel:
+        case Keyword::Jitter: case Keyword::Circular: case Keyword::Orient:
+            break;
+        case Keyword::Radius: case Keyword::Falloff: case Keyword::Tightness: case Keyword::FadeDistance:
+        case Keyword::FadePower: case Keyword::Adaptive:
+            parseFloat();
+            break;
+        case Keyword::PointAt: parseVector(); break;
+        case Keyword::AreaLight:
+            parseVector();
+            acceptComma();
+            parseVector();
+            acceptComma();
+            parseFloat();
+            acceptComma();
+            parseFloat();
+            break;
+        case Keyword::MediaInteraction: case Keyword::MediaAttenuation: case Keyword::AreaIllumination:
+            if (beginsFloat(peekOperator())) parseCondition();
+            break;
+        case Keyword::LooksLike: case Keyword::ProjectedThrough: case Keyword::Photons: skipBlock(token); break;
+        default: reject(token, "a light_source item or '}'");
+        }
+        notRendered(token.location, "light_source " + token.text);
     }
+    light.position = transform.point(light.position);
     return light;
 }
 
@@ -373,17 +412,106 @@ Shape Parser::parsePlane() {
     return plane;
 }
 
+bool Parser::parseTransformItem(Transform& transform) {
+    const Token& token = peek();
+    if (!token.is(TokenKind::Keyword)) return false;
+    switch (token.keyword) {
+    case Keyword::Translate: take(); transform = transform.then(Transform::translation(parseVector())); return true;
+    case Keyword::Rotate: take(); transform = transform.then(Transform::rotation(parseVector())); return true;
+    case Keyword::Scale: {
+        const Token scale = take();
+        glm::dvec3 factors = parseVector();
+        for (int i = 0; i < 3; ++i) {
+            if (factors[i] == 0.0) {
+                // POV-Ray turns a zero scale into 1, with a warning, rather than flatten the object.
+                warn(scale.location, "scale by zero changed to 1");
+                factors[i] = 1.0;
+            }
+        }
+        transform = transform.then(Transform::scaling(factors));
+        return true;
+    }
+    case Keyword::Matrix: {
+        take();
+        const Token open = expect(TokenKind::LeftAngle, "to start the matrix");
+        std::array<double, 12> m{};
+        ++insideVector_;
+        for (int i = 0; i < 12; ++i) {
+            m[i] = parseFloat();
+            if (i < 11) expect(TokenKind::Comma, "between the matrix's 12 values");
+        }
+        --insideVector_;
+        expect(TokenKind::RightAngle, "to close the matrix");
+        (void)open;
+        transform = transform.then(Transform::fromPovrayMatrix(m));
+        return true;
+    }
+    case Keyword::Transform: {
+        take();
+        transform = transform.then(parseTransformBlock());
+        return true;
+    }
+    default: return false;
+    }
+}
+
+// transform { [TRANSFORM_IDENTIFIER] [inverse] [translate|rotate|scale|matrix|transform ...] }
+// or `transform Identifier`.
+Transform Parser::parseTransformBlock() {
+    auto named = [&](const Token& name) {
+        const Symbol* symbol = symbols_.lookup(name.text);
+        if (!symbol || !symbol->value || symbol->value->kind() != Value::Kind::Thing ||
+            !std::holds_alternative<Transform>(symbol->value->thing()->thing))
+            throw SceneError(name.location, "'" + name.text + "' is not a transform");
+        return std::get<Transform>(symbol->value->thing()->thing);
+    };
+    if (peek().is(TokenKind::Identifier)) return named(take());
+    expect(TokenKind::LeftBrace, "after 'transform'");
+    Transform result;
+    bool invert = false;
+    for (;;) {
+        if (parseTransformItem(result)) continue;
+        const Token token = take();
+        if (token.is(TokenKind::RightBrace)) break;
+        if (token.is(Keyword::Inverse)) invert = true;
+        else if (token.is(TokenKind::Identifier)) result = result.then(named(token));
+        else reject(token, "a transformation or '}'");
+    }
+    return invert ? result.inverted() : result;
+}
+
 void Parser::parseObjectModifiers(SceneObject& object) {
     for (;;) {
+        if (parseTransformItem(object.transform)) continue;
         const Token& token = peek();
         if (token.is(TokenKind::RightBrace)) {
             take();
             return;
         }
-        switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
+        const Keyword item = token.kind == TokenKind::Keyword ? token.keyword : Keyword::None;
+        switch (item) {
         case Keyword::Pigment: parsePigment(object.texture.pigment); break;
         case Keyword::Finish: parseFinish(object.texture.finish); break;
         case Keyword::Texture: parseTexture(object.texture); break;
+        case Keyword::NoShadow: take(); object.noShadow = true; notRendered(token.location, "no_shadow"); break;
+        case Keyword::NoImage: take(); object.noImage = true; notRendered(token.location, "no_image"); break;
+        case Keyword::NoReflection: take(); object.noReflection = true; break;
+        case Keyword::DoubleIlluminate: take(); object.doubleIlluminate = true; notRendered(token.location, "double_illuminate"); break;
+        case Keyword::Hollow: {
+            take();
+            object.hollow = beginsFloat(peekOperator()) ? parseCondition() : true;
+            break;
+        }
+        case Keyword::Interior:
+        case Keyword::Normal:
+        case Keyword::Material:
+        case Keyword::Photons:
+        case Keyword::Radiosity:
+        case Keyword::ClippedBy:
+        case Keyword::BoundedBy:
+        case Keyword::InteriorTexture: skipBlock(take()); break;
+        case Keyword::Inverse: notRendered(take().location, "inverse"); break;
+        case Keyword::Sturm: take(); break;
         default: reject(take(), "an object modifier or '}'");
         }
     }
@@ -398,29 +526,47 @@ void Parser::parseTexture(Texture& texture) {
         if (!base) reject(name, "a texture identifier");
         texture = *base;
     }
+    Transform transform;  // moves only patterns, which the model does not hold yet
     for (;;) {
+        if (parseTransformItem(transform)) continue;
         const Token& token = peek();
         if (token.is(Keyword::Pigment)) parsePigment(texture.pigment);
         else if (token.is(Keyword::Finish)) parseFinish(texture.finish);
+        else if (token.is(Keyword::Normal)) skipBlock(take());
         else if (accept(TokenKind::RightBrace)) return;
-        else reject(take(), "'pigment', 'finish' or '}'");
+        else reject(take(), "'pigment', 'normal', 'finish' or '}'");
     }
 }
 
 void Parser::parsePigment(Pigment& pigment) {
-    take();
+    const Token keyword = take();
     expect(TokenKind::LeftBrace, "after 'pigment'");
-    if (accept(TokenKind::RightBrace)) return;
     if (peek().is(TokenKind::Identifier)) {
         if (const Pigment* base = declared<Pigment>(symbols_.lookup(peek().text))) {
             take();
             pigment = *base;
-            expect(TokenKind::RightBrace, "to close the pigment");
-            return;
         }
     }
-    pigment.color = parseColor();
-    expect(TokenKind::RightBrace, "to close the pigment");
+    const Token& first = peek();
+    const bool isColor = !first.is(TokenKind::Keyword) || beginsColor(first.keyword);
+    if (!first.is(TokenKind::RightBrace) && isColor && !(first.is(TokenKind::Identifier) && declared<Pigment>(symbols_.lookup(first.text))))
+        pigment.color = parseColor();
+    Transform transform;  // a plain colour looks the same however it is moved
+    for (;;) {
+        if (parseTransformItem(transform)) continue;
+        const Token token = take();
+        if (token.is(TokenKind::RightBrace)) return;
+        if (!token.is(TokenKind::Keyword)) reject(token, "a pigment item or '}'");
+        // A pattern, a map, turbulence...: read to the pigment's end, reported once, not modelled yet.
+        notRendered(token.location, "pigment " + token.text);
+        for (int depth = 1; depth > 0;) {
+            const Token next = take();
+            if (next.is(TokenKind::EndOfFile)) throw SceneError(keyword.location, "pigment block never ends");
+            if (next.is(TokenKind::LeftBrace)) ++depth;
+            if (next.is(TokenKind::RightBrace)) --depth;
+        }
+        return;
+    }
 }
 
 void Parser::parseFinish(Finish& finish) {
@@ -435,12 +581,90 @@ void Parser::parseFinish(Finish& finish) {
     for (;;) {
         const Token token = take();
         if (token.is(TokenKind::RightBrace)) return;
-        switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
-        case Keyword::Ambient: finish.ambient = parseColor().rgb.r; break;
-        case Keyword::Diffuse: finish.diffuse = parseFloat(); break;
+        const Keyword item = token.kind == TokenKind::Keyword ? token.keyword : Keyword::None;
+        switch (item) {
+        case Keyword::Ambient: finish.ambient = parseColor().rgb; break;
+        case Keyword::Emission: finish.emission = parseColor().rgb; break;
+        case Keyword::Diffuse:
+            accept(Keyword::Albedo);
+            finish.diffuse = parseFloat();
+            if (peekOperator().is(TokenKind::Comma)) {
+                takeRaw();
+                finish.backsideDiffuse = parseFloat();
+            }
+            break;
+        case Keyword::Brilliance: finish.brilliance = parseFloat(); break;
+        case Keyword::Phong: accept(Keyword::Albedo); finish.phong = parseFloat(); break;
+        case Keyword::PhongSize: finish.phongSize = parseFloat(); break;
+        case Keyword::Specular: accept(Keyword::Albedo); finish.specular = parseFloat(); break;
+        case Keyword::Roughness: finish.roughness = parseFloat(); break;
+        case Keyword::Metallic: finish.metallic = beginsFloat(peekOperator()) ? parseFloat() : 1.0; break;
+        case Keyword::Crand: finish.crand = parseFloat(); break;
+        case Keyword::ConserveEnergy:
+            finish.conserveEnergy = beginsFloat(peekOperator()) ? parseCondition() : true;
+            break;
+        case Keyword::Reflection: parseReflection(finish.reflection); break;
+        case Keyword::ReflectionExponent: finish.reflection.exponent = parseFloat(); break;
+        case Keyword::Irid:
+        case Keyword::Subsurface: skipBlock(token); break;
         default: reject(token, "a finish item or '}'");
         }
+        if (item != Keyword::Ambient && item != Keyword::Diffuse) notRendered(token.location, "finish " + token.text);
     }
+}
+
+// reflection F | reflection COLOR | reflection { [MIN,] MAX [fresnel B] [falloff F] [exponent F] [metallic F] }
+void Parser::parseReflection(Reflection& reflection) {
+    if (!peek().is(TokenKind::LeftBrace)) {
+        reflection.minimum = reflection.maximum = parseColor().rgb;
+        return;
+    }
+    take();
+    const glm::dvec3 first = parseColor().rgb;
+    reflection.minimum = reflection.maximum = first;
+    if (accept(TokenKind::Comma)) reflection.maximum = parseColor().rgb;
+    for (;;) {
+        const Token token = take();
+        if (token.is(TokenKind::RightBrace)) return;
+        switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
+        case Keyword::Fresnel: reflection.fresnel = beginsFloat(peekOperator()) ? parseCondition() : true; break;
+        case Keyword::Falloff: reflection.falloff = parseFloat(); break;
+        case Keyword::Exponent: reflection.exponent = parseFloat(); break;
+        case Keyword::Metallic: reflection.metallic = beginsFloat(peekOperator()) ? parseFloat() : 1.0; break;
+        default: reject(token, "a reflection item or '}'");
+        }
+    }
+}
+
+bool Parser::beginsFloat(const Token& token) const {
+    switch (token.kind) {
+    case TokenKind::Number: case TokenKind::LeftParen: case TokenKind::Minus: case TokenKind::Plus:
+    case TokenKind::Bang:
+        return true;
+    case TokenKind::Identifier: return true;
+    case TokenKind::Keyword:
+        return token.keyword == Keyword::True || token.keyword == Keyword::False || token.keyword == Keyword::On ||
+               token.keyword == Keyword::Off || token.keyword == Keyword::Yes || token.keyword == Keyword::No ||
+               findBuiltin(token.keyword) != nullptr;
+    default: return false;
+    }
+}
+
+void Parser::skipBlock(const Token& keyword) {
+    // The block's contents are read, directives and all, but not modelled yet.
+    expect(TokenKind::LeftBrace, ("after '" + keyword.text + "'").c_str());
+    for (int depth = 1; depth > 0;) {
+        const Token token = take();
+        if (token.is(TokenKind::EndOfFile)) throw SceneError(keyword.location, "'" + keyword.text + "' block never ends");
+        if (token.is(TokenKind::LeftBrace)) ++depth;
+        if (token.is(TokenKind::RightBrace)) --depth;
+    }
+    notRendered(keyword.location, keyword.text);
+}
+
+void Parser::notRendered(SourceLocation where, const std::string& feature) {
+    if (!reportedFeatures_.insert(feature).second) return;
+    warn(where, feature + " is not rendered yet");
 }
 
 void Parser::parseBackground() {
@@ -453,12 +677,27 @@ void Parser::parseBackground() {
 void Parser::parseGlobalSettings() {
     take();
     expect(TokenKind::LeftBrace, "after 'global_settings'");
+    GlobalSettings& globals = scene_.globals;
     for (;;) {
         const Token token = take();
         if (token.is(TokenKind::RightBrace)) return;
         switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
-        case Keyword::AssumedGamma: scene_.globals.assumedGamma = parseFloat(); break;
-        case Keyword::AmbientLight: scene_.globals.ambientLight = parseColor().rgb; break;
+        case Keyword::AssumedGamma: globals.assumedGamma = parseFloat(); break;
+        case Keyword::AmbientLight: globals.ambientLight = parseColor().rgb; break;
+        case Keyword::MaxTraceLevel: globals.maxTraceLevel = int(parseFloat()); break;
+        case Keyword::AdcBailout: globals.adcBailout = parseFloat(); break;
+        case Keyword::NoiseGenerator: globals.noiseGenerator = int(parseFloat()); break;
+        case Keyword::MaxIntersections:
+        case Keyword::NumberOfWaves:
+        case Keyword::IridWavelength:
+        case Keyword::MmPerUnit:
+            parseExpression();  // settings that do not change POV-Ray 3.7's picture, or not yet
+            break;
+        case Keyword::HfGray16: if (beginsFloat(peekOperator())) parseExpression(); break;
+        case Keyword::Charset: take(); break;
+        case Keyword::Radiosity:
+        case Keyword::Photons:
+        case Keyword::Subsurface: skipBlock(token); break;
         default: reject(token, "a global setting or '}'");
         }
     }

@@ -15,6 +15,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -61,9 +62,19 @@ private:
     Shape parseSphere();
     Shape parsePlane();
     void parseObjectModifiers(SceneObject& object);
+    // translate, rotate, scale, matrix or transform, applied after `transform`; false if the next
+    // token is none of them.
+    bool parseTransformItem(Transform& transform);
+    Transform parseTransformBlock();
     void parseTexture(Texture& texture);
     void parsePigment(Pigment& pigment);
     void parseFinish(Finish& finish);
+    void parseReflection(Reflection& reflection);
+    bool beginsFloat(const Token& token) const;
+    // Reads a { } block that the scene model does not hold yet, running its directives.
+    void skipBlock(const Token& keyword);
+    // Says once per feature that the renderer does not draw it yet.
+    void notRendered(SourceLocation where, const std::string& feature);
 
     // ---- Directives (directives.cpp)
     void executeDirective();
@@ -165,6 +176,7 @@ private:
     ParseOptions options_;
     BuiltinContext builtinContext_;
     Texture defaultTexture_;  // what #default sets: the texture of objects that give none
+    std::set<std::string> reportedFeatures_;  // what notRendered() has said already
     int insideVector_ = 0;    // > 0 while parsing the components of < ... >, where '>' closes
     bool versionGiven_ = false;
 };

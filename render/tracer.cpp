@@ -36,7 +36,7 @@ Tracer::Tracer(const Scene& scene) : scene_(scene) {}
 bool Tracer::nearestHit(const Ray& ray, Hit& hit) const {
     double nearest = kInfinity;
     for (const SceneObject& object : scene_.objects) {
-        if (auto found = intersect(object.shape, ray, kMinHitDistance, nearest)) {
+        if (auto found = intersect(object.shape, object.transform, ray, kMinHitDistance, nearest)) {
             nearest = found->distance;
             hit = {&object, found->distance, found->normal};
         }
@@ -49,7 +49,7 @@ bool Tracer::inShadow(const glm::dvec3& point, const LightSource& light) const {
     const double distance = glm::length(toLight);
     const Ray ray{point, toLight / distance};
     for (const SceneObject& object : scene_.objects) {
-        if (intersect(object.shape, ray, kShadowTolerance, distance)) return true;
+        if (intersect(object.shape, object.transform, ray, kShadowTolerance, distance)) return true;
     }
     return false;
 }

@@ -6,6 +6,7 @@
 #include "scene/light.h"
 #include "scene/shape.h"
 #include "scene/texture.h"
+#include "scene/transform.h"
 
 #include <optional>
 #include <vector>
@@ -15,11 +16,20 @@ namespace povtrace {
 struct SceneObject {
     Shape shape;
     Texture texture;
+    Transform transform;  // object space to world space
+    bool noShadow = false;
+    bool noImage = false;
+    bool noReflection = false;
+    bool doubleIlluminate = false;
+    bool hollow = false;
 };
 
 struct GlobalSettings {
     std::optional<double> assumedGamma;  // unset: decided by the language version, as in POV-Ray 3.7
     glm::dvec3 ambientLight{1.0};
+    int maxTraceLevel = 5;
+    double adcBailout = 1.0 / 255.0;
+    std::optional<int> noiseGenerator;  // unset: the default of the scene's language version
 };
 
 struct Scene {
