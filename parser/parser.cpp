@@ -171,22 +171,57 @@ void Parser::warn(SourceLocation where, std::string message) {
 // Statements
 
 bool Parser::beginsObject(const Token& token) const {
-    return token.is(Keyword::Sphere) || token.is(Keyword::Plane) || token.is(Keyword::Object);
+    if (!token.is(TokenKind::Keyword)) return false;
+    switch (token.keyword) {
+    case Keyword::BicubicPatch: case Keyword::Blob: case Keyword::Box: case Keyword::Cone: case Keyword::Cubic:
+    case Keyword::Cylinder: case Keyword::Difference: case Keyword::Disc: case Keyword::HeightField:
+    case Keyword::Intersection: case Keyword::Isosurface: case Keyword::JuliaFractal: case Keyword::Lathe:
+    case Keyword::LightGroup: case Keyword::Merge: case Keyword::Mesh: case Keyword::Mesh2: case Keyword::Object:
+    case Keyword::Ovus: case Keyword::Parametric: case Keyword::Plane: case Keyword::Poly: case Keyword::Polygon:
+    case Keyword::Polynomial: case Keyword::Prism: case Keyword::Quadric: case Keyword::Quartic:
+    case Keyword::SmoothTriangle: case Keyword::Sor: case Keyword::Sphere: case Keyword::SphereSweep:
+    case Keyword::Superellipsoid: case Keyword::Text: case Keyword::Torus: case Keyword::Triangle:
+    case Keyword::Union:
+        return true;
+    default: return false;
+    }
+}
+
+void Parser::addToScene(SceneObject object) {
+    // A union is its children, each moved by the union's transformation and, where it has none of
+    // its own, wearing the union's texture. Other CSG stays whole: it needs the children's insides.
+    auto* csg = std::get_if<Csg>(&object.shape);
+    if (!csg || csg->kind != CsgKind::Union) {
+        scene_.objects.push_back(std::move(object));
+        return;
+    }
+    for (SceneObject& child : csg->children) {
+        child.transform = child.transform.then(object.transform);
+        if (!child.hasTexture && object.hasTexture) {
+            child.texture = object.texture;
+            child.hasTexture = true;
+        }
+        child.noShadow = child.noShadow || object.noShadow;
+        child.noImage = child.noImage || object.noImage;
+        child.noReflection = child.noReflection || object.noReflection;
+        child.doubleIlluminate = child.doubleIlluminate || object.doubleIlluminate;
+        addToScene(std::move(child));
+    }
 }
 
 void Parser::parseStatement() {
     const Token& token = peek();
-    if (beginsObject(token)) {
-        SceneObject object = parseObject();
-        scene_.objects.push_back(std::move(object));
-        return;
-    }
+    if (beginsObject(token)) return addToScene(parseObject());
     if (token.is(TokenKind::Keyword)) {
         switch (token.keyword) {
         case Keyword::Camera: return parseCamera();
         case Keyword::LightSource: scene_.lights.push_back(parseLightSource()); return;
         case Keyword::Background: return parseBackground();
         case Keyword::GlobalSettings: return parseGlobalSettings();
+        case Keyword::Fog:
+        case Keyword::Rainbow:
+        case Keyword::SkySphere:
+        case Keyword::Media: return skipBlock(take());
         default: break;
         }
     }
@@ -369,21 +404,67 @@ SceneObject Parser::parseObject() {
     SceneObject object;
     object.texture = defaultTexture_;
     const Token& first = peek();
-    if (first.is(Keyword::Object)) {
+    switch (first.keyword) {
+    case Keyword::Object: {
         take();
         expect(TokenKind::LeftBrace, "after 'object'");
         const Token name = take();
         if (!name.is(TokenKind::Identifier)) unexpected(name, "the name of a declared object");
         const Symbol* symbol = symbols_.lookup(name.text);
         if (!symbol) undeclared(name);
+        if (const LightSource* light = declared<LightSource>(symbol)) {
+            // object { Light } puts the light in the scene, moved by the object's transformations.
+            LightSource copy = *light;
+            Transform transform;
+            while (parseTransformItem(transform)) {}
+            expect(TokenKind::RightBrace, "to close the object");
+            copy.position = transform.point(copy.position);
+            scene_.lights.push_back(copy);
+            object.shape = Csg{};
+            return object;
+        }
         const SceneObject* base = declared<SceneObject>(symbol);
         if (!base) throw SceneError(name.location, "'" + name.text + "' is a " + symbol->value->kindName() + ", not an object");
         object = *base;
-    } else {
-        object.shape = first.is(Keyword::Sphere) ? parseSphere() : parsePlane();
+        break;
+    }
+    case Keyword::Sphere: object.shape = parseSphere(); break;
+    case Keyword::Plane: object.shape = parsePlane(); break;
+    case Keyword::Union: case Keyword::Merge: case Keyword::Intersection: case Keyword::Difference:
+    case Keyword::LightGroup:
+        object.shape = parseCsg();
+        break;
+    default: {
+        // A shape the model does not hold yet: its block is read (directives run) and reported.
+        const Token keyword = take();
+        skipBlock(keyword);
+        object.shape = UnmodelledShape{keyword.text};
+        return object;
+    }
     }
     parseObjectModifiers(object);
     return object;
+}
+
+// union { OBJECT... [MODIFIERS] } and its kin; light sources inside belong to the scene.
+Shape Parser::parseCsg() {
+    const Token keyword = take();
+    expect(TokenKind::LeftBrace, ("after '" + keyword.text + "'").c_str());
+    Csg csg;
+    switch (keyword.keyword) {
+    case Keyword::Merge: csg.kind = CsgKind::Merge; break;
+    case Keyword::Intersection: csg.kind = CsgKind::Intersection; break;
+    case Keyword::Difference: csg.kind = CsgKind::Difference; break;
+    default: csg.kind = CsgKind::Union; break;
+    }
+    if (csg.kind != CsgKind::Union) notRendered(keyword.location, keyword.text);
+    for (;;) {
+        const Token& next = peek();
+        if (beginsObject(next)) csg.children.push_back(parseObject());
+        else if (next.is(Keyword::LightSource)) scene_.lights.push_back(parseLightSource());
+        else break;
+    }
+    return csg;
 }
 
 Shape Parser::parseSphere() {
@@ -490,9 +571,9 @@ void Parser::parseObjectModifiers(SceneObject& object) {
         }
         const Keyword item = token.kind == TokenKind::Keyword ? token.keyword : Keyword::None;
         switch (item) {
-        case Keyword::Pigment: parsePigment(object.texture.pigment); break;
-        case Keyword::Finish: parseFinish(object.texture.finish); break;
-        case Keyword::Texture: parseTexture(object.texture); break;
+        case Keyword::Pigment: parsePigment(object.texture.pigment); object.hasTexture = true; break;
+        case Keyword::Finish: parseFinish(object.texture.finish); object.hasTexture = true; break;
+        case Keyword::Texture: parseTexture(object.texture); object.hasTexture = true; break;
         case Keyword::NoShadow: take(); object.noShadow = true; notRendered(token.location, "no_shadow"); break;
         case Keyword::NoImage: take(); object.noImage = true; notRendered(token.location, "no_image"); break;
         case Keyword::NoReflection: take(); object.noReflection = true; break;

@@ -55,6 +55,9 @@ private:
     void parseBackground();
     void parseGlobalSettings();
     bool beginsObject(const Token& token) const;
+    // Puts an object in the scene; a union's children go in one by one.
+    void addToScene(SceneObject object);
+    Shape parseCsg();
     // Colour keywords start a colour only where POV-Ray reads a colour or a #declare's value, never
     // inside an expression: `C + rgb 1` is an error, and `rgb` takes the whole expression after it.
     static bool beginsColor(Keyword keyword);

@@ -1,5 +1,7 @@
 #include "render/intersect.h"
 
+#include "scene/scene.h"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -40,6 +42,9 @@ std::optional<SurfaceHit> intersect(const Shape& shape, const Ray& ray, double m
         double minDistance, maxDistance;
         std::optional<SurfaceHit> operator()(const Sphere& s) const { return intersectSphere(s, ray, minDistance, maxDistance); }
         std::optional<SurfaceHit> operator()(const Plane& p) const { return intersectPlane(p, ray, minDistance, maxDistance); }
+        // Not drawn yet; the parser has said so. (Unions never get here: the parser flattens them.)
+        std::optional<SurfaceHit> operator()(const Csg&) const { return std::nullopt; }
+        std::optional<SurfaceHit> operator()(const UnmodelledShape&) const { return std::nullopt; }
     };
     return std::visit(Visitor{ray, minDistance, maxDistance}, shape);
 }

@@ -17,6 +17,7 @@ struct SceneObject {
     Shape shape;
     Texture texture;
     Transform transform;  // object space to world space
+    bool hasTexture = false;  // false: the object takes its parent's texture, or #default's
     bool noShadow = false;
     bool noImage = false;
     bool noReflection = false;
