@@ -8,11 +8,18 @@
 
 namespace povtrace {
 
+// Something declared that the scene model does not hold yet (a color_map, a function, a fog...):
+// its block was read, and it is remembered by the keyword that made it.
+struct UnmodelledThing {
+    std::string keyword;
+};
+
 struct DeclaredThing {
-    std::variant<SceneObject, LightSource, Texture, Pigment, Finish, Camera, Transform> thing;
+    std::variant<SceneObject, LightSource, Texture, Pigment, Finish, Camera, Transform, UnmodelledThing> thing;
 
     // "object", "light_source", "texture", ...: what a message calls it.
     std::string kindName() const {
+        if (const auto* unmodelled = std::get_if<UnmodelledThing>(&thing)) return unmodelled->keyword;
         static constexpr const char* names[] = {"object", "light_source", "texture", "pigment", "finish", "camera", "transform"};
         return names[thing.index()];
     }

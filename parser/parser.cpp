@@ -222,6 +222,11 @@ void Parser::parseStatement() {
         case Keyword::Rainbow:
         case Keyword::SkySphere:
         case Keyword::Media: return skipBlock(take());
+        case Keyword::Default: {
+            // `default { }` without '#': the old spelling of #default, still accepted.
+            const Token keyword = take();
+            return directiveDefault(keyword);
+        }
         default: break;
         }
     }
@@ -238,6 +243,12 @@ Value Parser::parseRValue() {
         case Keyword::Texture: {
             Texture texture = defaultTexture_;
             parseTexture(texture);
+            // Further texture { } blocks make a layered texture, which is not modelled yet.
+            while (peekOperator().is(Keyword::Texture)) {
+                notRendered(peek().location, "layered textures");
+                Texture layer = defaultTexture_;
+                parseTexture(layer);
+            }
             return Value(std::make_shared<const DeclaredThing>(DeclaredThing{texture}));
         }
         case Keyword::Pigment: {
@@ -253,6 +264,28 @@ Value Parser::parseRValue() {
         case Keyword::Transform: {
             take();
             return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseTransformBlock()}));
+        }
+        // Declarable things the model does not hold yet: read, reported, remembered by name.
+        case Keyword::ColorMap: case Keyword::ColourMap: case Keyword::PigmentMap: case Keyword::NormalMap:
+        case Keyword::TextureMap: case Keyword::SlopeMap: case Keyword::DensityMap: case Keyword::MaterialMap:
+        case Keyword::Normal: case Keyword::Interior: case Keyword::Material: case Keyword::Media:
+        case Keyword::Density: case Keyword::Fog: case Keyword::Rainbow: case Keyword::SkySphere:
+        case Keyword::Spline: {
+            const Token keyword = take();
+            skipBlock(keyword);
+            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{UnmodelledThing{keyword.text}}));
+        }
+        case Keyword::Function: {
+            // function { ... } or function(x, y, ...) { ... }
+            const Token keyword = take();
+            if (accept(TokenKind::LeftParen)) {
+                while (!accept(TokenKind::RightParen)) {
+                    if (peek().is(TokenKind::EndOfFile)) unexpected(peek(), "')' to close the parameters");
+                    take();
+                }
+            }
+            skipBlock(keyword);
+            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{UnmodelledThing{keyword.text}}));
         }
         case Keyword::Camera: {
             const Camera saved = scene_.camera;
@@ -302,6 +335,25 @@ void Parser::parseCamera() {
         switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
         case Keyword::Perspective: camera.projection = Projection::Perspective; break;
         case Keyword::Orthographic: camera.projection = Projection::Orthographic; break;
+        // Camera types and focal blur the renderer does not draw yet: read and reported once.
+        case Keyword::Fisheye: case Keyword::UltraWideAngle: case Keyword::Omnimax: case Keyword::Panoramic:
+        case Keyword::Spherical:
+            notRendered(token.location, "camera " + token.text);
+            break;
+        case Keyword::Cylinder:
+            parseFloat();
+            notRendered(token.location, "camera cylinder");
+            break;
+        case Keyword::Aperture: case Keyword::BlurSamples: case Keyword::Confidence: case Keyword::Variance:
+            parseFloat();
+            if (token.is(Keyword::BlurSamples) && peekOperator().is(TokenKind::Comma)) {
+                takeRaw();
+                parseFloat();
+            }
+            notRendered(token.location, "camera " + token.text);
+            break;
+        case Keyword::FocalPoint: parseVector(); break;
+        case Keyword::Normal: skipBlock(token); break;
         case Keyword::Location: camera.location = parseVector(); break;
         case Keyword::LookAt: lookAt = parseVector(); break;
         case Keyword::Right: camera.right = parseVector(); break;
@@ -408,6 +460,11 @@ SceneObject Parser::parseObject() {
     case Keyword::Object: {
         take();
         expect(TokenKind::LeftBrace, "after 'object'");
+        if (beginsObject(peek())) {
+            // object { sphere { ... } modifiers }: the inner object, modified once more.
+            object = parseObject();
+            break;
+        }
         const Token name = take();
         if (!name.is(TokenKind::Identifier)) unexpected(name, "the name of a declared object");
         const Symbol* symbol = symbols_.lookup(name.text);
