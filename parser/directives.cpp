@@ -5,6 +5,7 @@
 #include "parser/parser.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace povtrace {
 
@@ -52,6 +53,11 @@ void Parser::executeDirective() {
     case Keyword::Statistics: return directiveMessage(directive);
     case Keyword::Version: return directiveVersion(directive);
     case Keyword::Default: return directiveDefault(directive);
+    case Keyword::Fopen: return directiveFopen(directive);
+    case Keyword::Fclose: return directiveFclose(directive);
+    case Keyword::Write:
+    case Keyword::Append: return directiveWrite(directive);
+    case Keyword::Read: return directiveRead(directive);
     case Keyword::Include: {
         const SourceLocation where = peek().location;
         const std::string name = parseString();
@@ -67,6 +73,12 @@ void Parser::executeDirective() {
 // Identifiers
 
 void Parser::directiveDeclare(const Token& directive, bool isLocal) {
+    // #declare deprecated [once] ["message"] Name = ...: the warning for later uses is not given yet.
+    if (peekRaw().is(Keyword::Deprecated)) {
+        takeRaw();
+        if (peekRaw().is(Keyword::Once)) takeRaw();
+        if (peekRaw().is(TokenKind::String)) takeRaw();
+    }
     const Token name = takeRaw();
     if (name.is(TokenKind::Keyword))
         throw SceneError(name.location, "'" + name.text + "' is a reserved word and cannot be declared");
@@ -442,6 +454,156 @@ void Parser::directiveDefault(const Token& directive) {
         else if (accept(TokenKind::RightBrace)) return;
         else reject(take(), "'texture', 'pigment', 'finish' or '}' in " + directive.text);
     }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// File I/O. As POV-Ray restricts it by default, scenes read from their folder and the library paths
+// and write only below the folder povtrace runs in.
+
+void Parser::directiveFopen(const Token& directive) {
+    const Token handle = takeRaw();
+    if (!handle.is(TokenKind::Identifier)) unexpected(handle, "a file handle name after #fopen");
+    const SourceLocation where = peek().location;
+    const std::string name = parseString();
+    const Token mode = take();
+    OpenFile file;
+    if (mode.is(Keyword::Read)) {
+        file.path = tokens_.resolve(name);
+        const auto loaded = file.path.empty() ? std::nullopt : tokens_.load(file.path, where);
+        if (!loaded) throw SceneError(where, "cannot open '" + name + "' for reading");
+        file.input = std::make_unique<Lexer>(tokens_.sources(), *loaded);
+    } else if (mode.is(Keyword::Write) || mode.is(Keyword::Append)) {
+        file.path = name;
+        if (file.path.is_absolute() || name.find("..") != std::string::npos)
+            throw SceneError(where, "writing '" + name + "' is not allowed: scenes may write only below the current folder");
+        const auto openMode = mode.is(Keyword::Append) ? std::ios::app : std::ios::trunc;
+        file.output = std::make_unique<std::ofstream>(file.path, std::ios::out | openMode);
+        if (!*file.output) throw SceneError(where, "cannot open '" + name + "' for writing");
+    } else {
+        unexpected(mode, "read, write or append");
+    }
+    files_[handle.text] = std::move(file);
+    Symbol symbol;
+    symbol.value = Value(name);  // so that #ifdef (Handle) holds while the file is open
+    symbols_.declare(handle.text, std::move(symbol));
+    (void)directive;
+}
+
+void Parser::directiveFclose(const Token& directive) {
+    const Token handle = takeRaw();
+    if (!handle.is(TokenKind::Identifier)) unexpected(handle, "a file handle after " + directive.text);
+    files_.erase(handle.text);
+    symbols_.undefine(handle.text);
+}
+
+// #write (Handle, ITEM, ...): strings as they are, floats as %g, vectors as <x,y,z>.
+void Parser::directiveWrite(const Token& directive) {
+    expect(TokenKind::LeftParen, ("after " + directive.text).c_str());
+    const Token handle = take();
+    const auto found = files_.find(handle.text);
+    if (found == files_.end() || !found->second.output)
+        throw SceneError(handle.location, "'" + handle.text + "' is not a file open for writing");
+    std::ofstream& out = *found->second.output;
+    while (accept(TokenKind::Comma)) {
+        const Value item = parseExpression();
+        char number[64];
+        auto write = [&](double v) {
+            std::snprintf(number, sizeof number, "%g", v);
+            out << number;
+        };
+        switch (item.kind()) {
+        case Value::Kind::String: out << item.string(); break;
+        case Value::Kind::Float: write(item.number()); break;
+        case Value::Kind::Vector:
+        case Value::Kind::Color: {
+            const VectorValue v = item.isColor() ? item.asVector(5) : item.vector();
+            out << '<';
+            for (int i = 0; i < v.size; ++i) {
+                if (i) out << ',';
+                write(v[i]);
+            }
+            out << '>';
+            break;
+        }
+        default: throw SceneError(handle.location, "#write cannot write a " + item.kindName());
+        }
+    }
+    expect(TokenKind::RightParen, ("to close " + directive.text).c_str());
+}
+
+// #read (Handle, Var, ...): each variable takes the next comma-separated float, vector or string.
+// At the end of the file the handle becomes undefined, which is how scenes end their read loops.
+void Parser::directiveRead(const Token& directive) {
+    expect(TokenKind::LeftParen, ("after " + directive.text).c_str());
+    const Token handle = take();
+    const auto found = files_.find(handle.text);
+    if (found == files_.end() || !found->second.input)
+        throw SceneError(handle.location, "'" + handle.text + "' is not a file open for reading");
+    Lexer& input = *found->second.input;
+    std::optional<Token>& pending = found->second.pendingRead;
+    auto next = [&]() {
+        if (pending) {
+            Token t = std::move(*pending);
+            pending.reset();
+            return t;
+        }
+        return input.next();
+    };
+    auto readNumber = [&](Token first) -> std::optional<double> {
+        double sign = 1;
+        while (first.is(TokenKind::Minus) || first.is(TokenKind::Plus)) {
+            if (first.is(TokenKind::Minus)) sign = -sign;
+            first = next();
+        }
+        if (!first.is(TokenKind::Number)) return std::nullopt;
+        return sign * first.number;
+    };
+    while (accept(TokenKind::Comma)) {
+        const Token variable = takeRaw();
+        if (!variable.is(TokenKind::Identifier)) unexpected(variable, "a variable to read into");
+        Token first = next();
+        if (first.is(TokenKind::Comma)) first = next();
+        if (first.is(TokenKind::EndOfFile)) {
+            files_.erase(handle.text);
+            symbols_.undefine(handle.text);
+            break;
+        }
+        Value value;
+        if (first.is(TokenKind::String)) {
+            value = Value(first.text);
+        } else if (first.is(TokenKind::LeftAngle)) {
+            VectorValue v;
+            v.size = 0;
+            for (;;) {
+                const auto component = readNumber(next());
+                if (!component || v.size == 5) throw SceneError(first.location, "malformed vector in the file");
+                v[v.size++] = *component;
+                const Token separator = next();
+                if (separator.is(TokenKind::RightAngle)) break;
+                if (!separator.is(TokenKind::Comma)) throw SceneError(separator.location, "malformed vector in the file");
+            }
+            value = Value(v);
+        } else {
+            const auto number = readNumber(first);
+            if (!number) throw SceneError(first.location, "#read expects a float, vector or string here");
+            value = Value(*number);
+        }
+        Symbol symbol;
+        symbol.value = value;
+        symbols_.declare(variable.text, std::move(symbol));
+    }
+    // POV-Ray looks ahead: once nothing is left, the file closes and its handle is undefined.
+    if (files_.count(handle.text)) {
+        Token after = next();
+        if (after.is(TokenKind::Comma)) after = next();
+        if (after.is(TokenKind::EndOfFile)) {
+            files_.erase(handle.text);
+            symbols_.undefine(handle.text);
+        } else {
+            found->second.pendingRead = std::move(after);
+        }
+    }
+    expect(TokenKind::RightParen, ("to close " + directive.text).c_str());
 }
 
 void Parser::directiveVersion(const Token&) {

@@ -372,12 +372,15 @@ Value Parser::parseVectorLiteral() {
     const Token open = take();
     std::vector<double> components;
     ++insideVector_;
-    do {
+    for (;;) {
         const SourceLocation where = peek().location;
         const Value component = parseExpression();
         if (!component.isFloat()) throw SceneError(where, "a vector's components must be floats");
         components.push_back(component.number());
-    } while (accept(TokenKind::Comma));
+        // POV-Ray lets the commas go: <0 20 0> is <0, 20, 0>.
+        if (accept(TokenKind::Comma)) continue;
+        if (peek().is(TokenKind::RightAngle) || components.size() >= 5) break;
+    }
     --insideVector_;
     expect(TokenKind::RightAngle, "to close the vector");
     if (components.size() < 2 || components.size() > 5)

@@ -306,9 +306,15 @@ namespace {
 
 // The declared thing of type T that `name` names, or nullptr.
 template <typename T>
+const T* declared(const Value& value) {
+    if (value.kind() != Value::Kind::Thing) return nullptr;
+    return std::get_if<T>(&value.thing()->thing);
+}
+
+template <typename T>
 const T* declared(const Symbol* symbol) {
-    if (!symbol || !symbol->value || symbol->value->kind() != Value::Kind::Thing) return nullptr;
-    return std::get_if<T>(&symbol->value->thing()->thing);
+    if (!symbol || !symbol->value) return nullptr;
+    return declared<T>(*symbol->value);
 }
 
 }  // namespace
@@ -327,6 +333,7 @@ void Parser::parseCamera() {
     // right, direction, angle, up, sky, location, then look_at.
     std::optional<double> angle;
     std::optional<glm::dvec3> lookAt;
+    bool otherProjection = false;  // a camera type beyond perspective and orthographic
     Transform transform;
     for (;;) {
         if (parseTransformItem(transform)) continue;
@@ -338,9 +345,11 @@ void Parser::parseCamera() {
         // Camera types and focal blur the renderer does not draw yet: read and reported once.
         case Keyword::Fisheye: case Keyword::UltraWideAngle: case Keyword::Omnimax: case Keyword::Panoramic:
         case Keyword::Spherical:
+            otherProjection = true;
             notRendered(token.location, "camera " + token.text);
             break;
         case Keyword::Cylinder:
+            otherProjection = true;
             parseFloat();
             notRendered(token.location, "camera cylinder");
             break;
@@ -363,7 +372,9 @@ void Parser::parseCamera() {
         case Keyword::Angle: {
             angle = parseFloat();
             if (*angle < 0) throw SceneError(token.location, "negative viewing angle");
-            if (*angle >= 180) throw SceneError(token.location, "viewing angle has to be smaller than 180 degrees");
+            // Only the flat projections need less than 180 degrees; fisheye and the like take more.
+            if (*angle >= 180 && !otherProjection)
+                throw SceneError(token.location, "viewing angle has to be smaller than 180 degrees");
             break;
         }
         default: reject(token, "a camera item or '}'");
@@ -467,9 +478,8 @@ SceneObject Parser::parseObject() {
         }
         const Token name = take();
         if (!name.is(TokenKind::Identifier)) unexpected(name, "the name of a declared object");
-        const Symbol* symbol = symbols_.lookup(name.text);
-        if (!symbol) undeclared(name);
-        if (const LightSource* light = declared<LightSource>(symbol)) {
+        const Value value = parseIdentifierValue(name, false);  // Objects[I] as well
+        if (const LightSource* light = declared<LightSource>(value)) {
             // object { Light } puts the light in the scene, moved by the object's transformations.
             LightSource copy = *light;
             Transform transform;
@@ -480,8 +490,8 @@ SceneObject Parser::parseObject() {
             object.shape = Csg{};
             return object;
         }
-        const SceneObject* base = declared<SceneObject>(symbol);
-        if (!base) throw SceneError(name.location, "'" + name.text + "' is a " + symbol->value->kindName() + ", not an object");
+        const SceneObject* base = declared<SceneObject>(value);
+        if (!base) throw SceneError(name.location, "'" + name.text + "' is a " + value.kindName() + ", not an object");
         object = *base;
         break;
     }
@@ -660,8 +670,9 @@ void Parser::parseTexture(Texture& texture) {
     expect(TokenKind::LeftBrace, "after 'texture'");
     if (peek().is(TokenKind::Identifier)) {
         const Token name = take();
-        const Texture* base = declared<Texture>(symbols_.lookup(name.text));
-        if (!base) reject(name, "a texture identifier");
+        const Value value = parseIdentifierValue(name, false);  // Textures[Row][Col] as well
+        const Texture* base = declared<Texture>(value);
+        if (!base) throw SceneError(name.location, "'" + name.text + "' is a " + value.kindName() + ", not a texture");
         texture = *base;
     }
     Transform transform;  // moves only patterns, which the model does not hold yet

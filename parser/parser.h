@@ -14,7 +14,11 @@
 #include "scene/scene.h"
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <map>
+#include <optional>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -95,6 +99,10 @@ private:
     void directiveUndef(const Token& directive);
     void directiveVersion(const Token& directive);
     void directiveDefault(const Token& directive);
+    void directiveFopen(const Token& directive);
+    void directiveFclose(const Token& directive);
+    void directiveWrite(const Token& directive);
+    void directiveRead(const Token& directive);
     void invokeMacro(const Token& name, std::shared_ptr<const MacroDefinition> macro);
     // Skips raw tokens up to the directive that ends the current branch at this nesting level:
     // one of `stops` (#else, #elseif, #end, #case...), which is left to be read next.
@@ -180,6 +188,14 @@ private:
     BuiltinContext builtinContext_;
     Texture defaultTexture_;  // what #default sets: the texture of objects that give none
     std::set<std::string> reportedFeatures_;  // what notRendered() has said already
+    // Files opened by #fopen, by handle name. A file being read is lexed like scene text.
+    struct OpenFile {
+        std::filesystem::path path;
+        std::unique_ptr<std::ofstream> output;  // write or append
+        std::unique_ptr<Lexer> input;           // read
+        std::optional<Token> pendingRead;       // the token #read looked ahead at
+    };
+    std::map<std::string, OpenFile> files_;
     int insideVector_ = 0;    // > 0 while parsing the components of < ... >, where '>' closes
     bool versionGiven_ = false;
 };

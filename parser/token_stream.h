@@ -44,6 +44,10 @@ public:
     // The file that #include, I/O and error messages take as "here".
     const std::filesystem::path& sceneFolder() const { return sceneFolder_; }
     std::filesystem::path resolve(const std::string& name) const;
+    // Loads a data file (#read) into the source manager, so that its tokens have positions too.
+    std::optional<FileId> load(const std::filesystem::path& path, SourceLocation where) {
+        return sources_.load(path, where);
+    }
 
 private:
     void fill();

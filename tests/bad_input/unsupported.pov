@@ -1,3 +1,3 @@
 camera { location <0, 0, -3> look_at <0, 0, 0> }
-sphere { <0, 0, 0>, 1 pigment { color rgb 1 } }
-#fopen Log "log.txt" write
+#declare Ball = sphere { <0, 0, 0>, 1 pigment { color rgb 1 } }
+#declare Hit = trace(Ball, <0, 2, 0>, -y);
