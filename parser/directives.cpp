@@ -504,7 +504,10 @@ void Parser::directiveWrite(const Token& directive) {
     if (found == files_.end() || !found->second.output)
         throw SceneError(handle.location, "'" + handle.text + "' is not a file open for writing");
     std::ofstream& out = *found->second.output;
-    while (accept(TokenKind::Comma)) {
+    // The commas are optional, as POV-Ray reads them: #write (File Header).
+    for (;;) {
+        accept(TokenKind::Comma);
+        if (peek().is(TokenKind::RightParen)) break;
         const Value item = parseExpression();
         char number[64];
         auto write = [&](double v) {
@@ -558,7 +561,9 @@ void Parser::directiveRead(const Token& directive) {
         if (!first.is(TokenKind::Number)) return std::nullopt;
         return sign * first.number;
     };
-    while (accept(TokenKind::Comma)) {
+    for (;;) {
+        accept(TokenKind::Comma);
+        if (peek().is(TokenKind::RightParen)) break;
         const Token variable = takeRaw();
         if (!variable.is(TokenKind::Identifier)) unexpected(variable, "a variable to read into");
         Token first = next();

@@ -334,7 +334,8 @@ Value Parser::parseIdentifierValue(const Token& name, bool copyArrays) {
 Value Parser::parseArrayDeclaration() {
     take();
     std::vector<int> sizes;
-    while (peek().is(TokenKind::LeftBracket)) {
+    // Looked at raw: `#declare A = array[10]` may end without ';' before the next directive.
+    while (peekOperator().is(TokenKind::LeftBracket)) {
         const Token open = take();
         const double size = parseFloat();
         expect(TokenKind::RightBracket, "to close the array size");
@@ -343,7 +344,7 @@ Value Parser::parseArrayDeclaration() {
     }
     if (sizes.empty()) unexpected(peek(), "'[' and the array's size");
     auto array = std::make_shared<ArrayValue>(sizes);
-    if (peek().is(TokenKind::LeftBrace)) {
+    if (peekOperator().is(TokenKind::LeftBrace)) {
         // Nested braces, one level per dimension, each with exactly that dimension's count.
         std::size_t next = 0;
         std::function<void(std::size_t)> fill = [&](std::size_t dimension) {
