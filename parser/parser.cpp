@@ -690,16 +690,31 @@ void Parser::parseTexture(Texture& texture) {
 void Parser::parsePigment(Pigment& pigment) {
     const Token keyword = take();
     expect(TokenKind::LeftBrace, "after 'pigment'");
+    bool named = false;
     if (peek().is(TokenKind::Identifier)) {
-        if (const Pigment* base = declared<Pigment>(symbols_.lookup(peek().text))) {
-            take();
-            pigment = *base;
+        // A declared pigment (Pigments[I] as well), or else the start of a colour expression.
+        Token name = take();
+        const Symbol* symbol = symbols_.lookup(name.text);
+        const bool isPigment = symbol && symbol->value &&
+                               (declared<Pigment>(*symbol->value) || symbol->value->kind() == Value::Kind::Array);
+        if (isPigment) {
+            const Value value = parseIdentifierValue(name, false);
+            if (const Pigment* base = declared<Pigment>(value)) {
+                pigment = *base;
+                named = true;
+            } else if (value.isNumeric()) {
+                pigment.color = value.asColor().toColor();
+                named = true;
+            } else {
+                throw SceneError(name.location, "'" + name.text + "' is a " + value.kindName() + ", not a pigment");
+            }
+        } else {
+            tokens_.unget(std::move(name));
         }
     }
     const Token& first = peek();
     const bool isColor = !first.is(TokenKind::Keyword) || beginsColor(first.keyword);
-    if (!first.is(TokenKind::RightBrace) && isColor && !(first.is(TokenKind::Identifier) && declared<Pigment>(symbols_.lookup(first.text))))
-        pigment.color = parseColor();
+    if (!named && !first.is(TokenKind::RightBrace) && isColor) pigment.color = parseColor();
     Transform transform;  // a plain colour looks the same however it is moved
     for (;;) {
         if (parseTransformItem(transform)) continue;
@@ -723,8 +738,9 @@ void Parser::parseFinish(Finish& finish) {
     expect(TokenKind::LeftBrace, "after 'finish'");
     if (peek().is(TokenKind::Identifier)) {
         const Token name = take();
-        const Finish* base = declared<Finish>(symbols_.lookup(name.text));
-        if (!base) reject(name, "a finish identifier");
+        const Value value = parseIdentifierValue(name, false);  // Finishes[I] as well
+        const Finish* base = declared<Finish>(value);
+        if (!base) throw SceneError(name.location, "'" + name.text + "' is a " + value.kindName() + ", not a finish");
         finish = *base;
     }
     for (;;) {
