@@ -11,6 +11,7 @@ packages=(
   libgtest-dev                           # unit tests
   povray povray-includes                 # the reference renderer and the standard include library
   povray-examples                        # the conformance corpus (tools/conformance/run)
+  python3                                # the golden-test and conformance runners
 )
 
 missing=()
