@@ -109,23 +109,30 @@ void Parser::unexpected(const Token& token, const std::string& expected) {
 
 namespace {
 
+// The keywords that begin an object: shapes, CSG and `object`.
+bool isObjectKeyword(Keyword keyword) {
+    switch (keyword) {
+    case Keyword::BicubicPatch: case Keyword::Blob: case Keyword::Box: case Keyword::Cone: case Keyword::Cubic:
+    case Keyword::Cylinder: case Keyword::Difference: case Keyword::Disc: case Keyword::HeightField:
+    case Keyword::Intersection: case Keyword::Isosurface: case Keyword::JuliaFractal: case Keyword::Lathe:
+    case Keyword::LightGroup: case Keyword::Merge: case Keyword::Mesh: case Keyword::Mesh2: case Keyword::Object:
+    case Keyword::Ovus: case Keyword::Parametric: case Keyword::Plane: case Keyword::Poly: case Keyword::Polygon:
+    case Keyword::Polynomial: case Keyword::Prism: case Keyword::Quadric: case Keyword::Quartic:
+    case Keyword::SmoothTriangle: case Keyword::Sor: case Keyword::Sphere: case Keyword::SphereSweep:
+    case Keyword::Superellipsoid: case Keyword::Text: case Keyword::Torus: case Keyword::Triangle:
+    case Keyword::Union:
+        return true;
+    default: return false;
+    }
+}
+
 // The keywords that begin a statement in POV-Ray's grammar: objects, lights, atmospheric effects.
 bool beginsStatement(Keyword keyword) {
     switch (keyword) {
-    case Keyword::BicubicPatch: case Keyword::Blob: case Keyword::Box: case Keyword::Cone:
-    case Keyword::Cubic: case Keyword::Cylinder: case Keyword::Difference: case Keyword::Disc:
-    case Keyword::Fog: case Keyword::HeightField: case Keyword::Intersection: case Keyword::Isosurface:
-    case Keyword::JuliaFractal: case Keyword::Lathe: case Keyword::LightGroup:
-    case Keyword::LightSource: case Keyword::Media: case Keyword::Merge: case Keyword::Mesh:
-    case Keyword::Mesh2: case Keyword::Object: case Keyword::Ovus: case Keyword::Parametric:
-    case Keyword::Plane: case Keyword::Poly: case Keyword::Polygon: case Keyword::Polynomial:
-    case Keyword::Prism: case Keyword::Quadric: case Keyword::Quartic: case Keyword::Rainbow:
-    case Keyword::SkySphere: case Keyword::SmoothTriangle: case Keyword::Sor: case Keyword::Sphere:
-    case Keyword::SphereSweep: case Keyword::Superellipsoid: case Keyword::Text: case Keyword::Torus:
-    case Keyword::Triangle: case Keyword::Union: case Keyword::Camera: case Keyword::Background:
-    case Keyword::GlobalSettings:
+    case Keyword::LightSource: case Keyword::Media: case Keyword::Fog: case Keyword::Rainbow:
+    case Keyword::SkySphere: case Keyword::Camera: case Keyword::Background: case Keyword::GlobalSettings:
         return true;
-    default: return false;
+    default: return isObjectKeyword(keyword);
     }
 }
 
@@ -171,20 +178,7 @@ void Parser::warn(SourceLocation where, std::string message) {
 // Statements
 
 bool Parser::beginsObject(const Token& token) const {
-    if (!token.is(TokenKind::Keyword)) return false;
-    switch (token.keyword) {
-    case Keyword::BicubicPatch: case Keyword::Blob: case Keyword::Box: case Keyword::Cone: case Keyword::Cubic:
-    case Keyword::Cylinder: case Keyword::Difference: case Keyword::Disc: case Keyword::HeightField:
-    case Keyword::Intersection: case Keyword::Isosurface: case Keyword::JuliaFractal: case Keyword::Lathe:
-    case Keyword::LightGroup: case Keyword::Merge: case Keyword::Mesh: case Keyword::Mesh2: case Keyword::Object:
-    case Keyword::Ovus: case Keyword::Parametric: case Keyword::Plane: case Keyword::Poly: case Keyword::Polygon:
-    case Keyword::Polynomial: case Keyword::Prism: case Keyword::Quadric: case Keyword::Quartic:
-    case Keyword::SmoothTriangle: case Keyword::Sor: case Keyword::Sphere: case Keyword::SphereSweep:
-    case Keyword::Superellipsoid: case Keyword::Text: case Keyword::Torus: case Keyword::Triangle:
-    case Keyword::Union:
-        return true;
-    default: return false;
-    }
+    return token.is(TokenKind::Keyword) && isObjectKeyword(token.keyword);
 }
 
 void Parser::addToScene(SceneObject object) {
