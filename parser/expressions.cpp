@@ -50,6 +50,18 @@ std::optional<int> componentIndex(Keyword keyword, bool ofColor) {
     }
 }
 
+// The channel that `red`, `green`, `blue`, `filter` or `transmit` sets in a colour; -1 for other words.
+int colorChannel(Keyword keyword) {
+    switch (keyword) {
+    case Keyword::Red: return 0;
+    case Keyword::Green: return 1;
+    case Keyword::Blue: return 2;
+    case Keyword::Filter: return 3;
+    case Keyword::Transmit: return 4;
+    default: return -1;
+    }
+}
+
 }  // namespace
 
 bool Parser::parseCondition() {
@@ -427,15 +439,7 @@ ColorValue Parser::parseColorBody() {
             any = true;
             continue;
         }
-        int channel = -1;
-        switch (keyword) {
-        case Keyword::Red: channel = 0; break;
-        case Keyword::Green: channel = 1; break;
-        case Keyword::Blue: channel = 2; break;
-        case Keyword::Filter: channel = 3; break;
-        case Keyword::Transmit: channel = 4; break;
-        default: break;
-        }
+        const int channel = colorChannel(keyword);
         if (channel >= 0) {
             take();
             color.channels[channel] = parseFloat();
@@ -456,12 +460,7 @@ ColorValue Parser::parseColorBody() {
     color = parseExpression().asColor();
     for (;;) {
         const Token& token = peekOperator();
-        int channel = -1;
-        if (token.is(Keyword::Red)) channel = 0;
-        else if (token.is(Keyword::Green)) channel = 1;
-        else if (token.is(Keyword::Blue)) channel = 2;
-        else if (token.is(Keyword::Filter)) channel = 3;
-        else if (token.is(Keyword::Transmit)) channel = 4;
+        const int channel = token.is(TokenKind::Keyword) ? colorChannel(token.keyword) : -1;
         if (channel < 0) return color;
         takeRaw();
         color.channels[channel] = parseFloat();
