@@ -9,6 +9,7 @@ file(READ ${POVTRACE_DEFAULT_SCENE_FILE} POVTRACE_DEFAULT_SCENE_TEXT)
 configure_file(default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp @ONLY)
 
 add_library(povtrace_app STATIC
+  animation.cpp
   render_job.cpp
   render_command.cpp
   compare_command.cpp

@@ -106,10 +106,13 @@ int runCompare(const std::vector<std::string>& arguments) {
         }
     } removeScratch{scratch};
 
+    // Of an animation, the first frame asked for is compared.
+    const AnimationPlan plan = planAnimation(*options);
+    const AnimationFrame& frame = plan.frames.front();
     SourceManager sources;
     Image ours, reference;
     try {
-        RenderedPicture picture = renderPicture(*options, sources, std::cerr);
+        RenderedPicture picture = renderPicture(*options, frame, sources, std::cerr);
         // Both pictures are compared as 8-bit PNG file values, whatever the switches asked for.
         picture.write.format = FileFormat::Png;
         writeImage(scratch / "povtrace.png", picture.image, picture.write);
@@ -123,6 +126,11 @@ int runCompare(const std::vector<std::string>& arguments) {
         ReferenceRequest request;
         request.scene = resolveSceneFile(*options);
         request.switches = switchesForPovray(switches);
+        if (plan.animated) {
+            request.switches.push_back("+SF" + std::to_string(frame.frameNumber));
+            request.switches.push_back("+EF" + std::to_string(frame.frameNumber));
+        }
+        request.pictureName = frameOutputPath("povray.png", plan, frame);
         for (std::size_t i = 0; i < sources.fileCount(); ++i) request.inputs.push_back(sources.file(FileId(i)).name);
         request.cacheFolder = flags.referenceCache;
         reference = readImage(renderReference(request, scratch));

@@ -267,7 +267,26 @@ void setVersion(Setting& s) {
     if (std::optional<double> v = s.number()) s.options.languageVersion = *v;
 }
 void setClock(Setting& s) {
-    if (std::optional<double> v = s.number()) s.options.clock = *v;
+    if (std::optional<double> v = s.number()) {
+        s.options.clock = *v;
+        s.options.clockGiven = true;
+    }
+}
+
+template <std::optional<int> Options::*frame>
+void setFrame(Setting& s) {
+    if (std::optional<int> v = s.integer()) s.options.*frame = *v;
+}
+template <std::optional<double> Options::*frame>
+void setSubsetFrame(Setting& s) {
+    if (std::optional<double> v = s.number()) s.options.*frame = *v;
+}
+template <double Options::*clock>
+void setAnimationClock(Setting& s) {
+    if (std::optional<double> v = s.number()) s.options.*clock = *v;
+}
+void setFrameStep(Setting& s) {
+    if (std::optional<int> v = s.integer()) s.options.frameStep = *v;
 }
 
 template <RegionBound Options::*bound>
@@ -402,10 +421,6 @@ void unsupportedQuality(Setting& s) {  // 9 to 11 are all full quality
     if (std::optional<int> v = s.integer(); v && *v < 9)
         s.warn(s.name + " below 9 is not supported; rendering at full quality");
 }
-void unsupportedAnimation(Setting& s) {  // any Final_Frame but -1 starts POV-Ray's animation loop
-    if (std::optional<int> v = s.integer(); v && *v != -1)
-        s.warn("animation is not supported; rendering one frame");
-}
 void unsupportedCommand(Setting& s) {  // the _Return partners mean nothing without a command
     if (!trim(s.value).empty()) s.warn(s.name + ": povtrace does not run shell commands; ignored");
 }
@@ -498,14 +513,15 @@ const OptionSpec kOptions[] = {
     {"Test_Abort_Count", "X", Param::Optional, nullptr, ignoreInt},
     {"Create_Continue_Trace_Log", "CC", Param::None, nullptr, ignoreBool},
     {"Radiosity_File_Name", "RF", Param::Required, nullptr, ignore},
-    // Animation: without Final_Frame there is one frame, rendered at Clock.
-    {"Initial_Frame", "KFI", Param::Required, nullptr, ignoreInt},
-    {"Initial_Clock", "KI", Param::Required, nullptr, ignoreFloat},
-    {"Final_Clock", "KF", Param::Required, nullptr, ignoreFloat},
-    {"Subset_Start_Frame", "SF", Param::Required, nullptr, ignoreFloat},
-    {"Subset_End_Frame", "EF", Param::Required, nullptr, ignoreFloat},
-    {"Frame_Step", "STP", Param::Required, nullptr, ignoreInt},
-    {"Cyclic_Animation", "KC", Param::None, nullptr, ignoreBool},
+    // Animation (app/animation.h).
+    {"Initial_Frame", "KFI", Param::Required, nullptr, setFrame<&Options::initialFrame>},
+    {"Final_Frame", "KFF", Param::Required, nullptr, setFrame<&Options::finalFrame>},
+    {"Initial_Clock", "KI", Param::Required, nullptr, setAnimationClock<&Options::initialClock>},
+    {"Final_Clock", "KF", Param::Required, nullptr, setAnimationClock<&Options::finalClock>},
+    {"Subset_Start_Frame", "SF", Param::Required, nullptr, setSubsetFrame<&Options::subsetStartFrame>},
+    {"Subset_End_Frame", "EF", Param::Required, nullptr, setSubsetFrame<&Options::subsetEndFrame>},
+    {"Frame_Step", "STP", Param::Required, nullptr, setFrameStep},
+    {"Cyclic_Animation", "KC", Param::None, &Options::cyclicAnimation, nullptr},
     {"Clockless_Animation", "KLA", Param::None, nullptr, ignoreBool},
     {"Odd_Field", "UO", Param::None, nullptr, ignoreBool},
     {"Pre_Scene_Return", nullptr, Param::None, nullptr, ignore},
@@ -517,7 +533,6 @@ const OptionSpec kOptions[] = {
 
     // Accepted with a warning: they would change the result, and povtrace does not do them.
     {"Quality", "Q", Param::Required, nullptr, unsupportedQuality},
-    {"Final_Frame", "KFF", Param::Required, nullptr, unsupportedAnimation},
     {"Field_Render", "UF", Param::None, nullptr, unsupportedBool},
     {"Continue_Trace", "C", Param::None, nullptr, unsupportedBool},
     {"Create_Ini", "GI", Param::Required, nullptr, unsupportedCreateIni},

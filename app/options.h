@@ -56,6 +56,18 @@ struct Options {
     std::optional<std::string> fileGamma;  // File_Gamma: "sRGB" or a positive number ("2.2"); unset: sRGB
 
     double clock = 0.0;  // +K / Clock
+    bool clockGiven = false;  // clock_on is true in a still only when Clock was given
+
+    // Animation. POV-Ray animates unless Initial_Frame and Final_Frame are both unset (or 0) or both 1;
+    // app/animation.h turns these into the frames and the clock of each.
+    std::optional<int> initialFrame;        // +KFI / Initial_Frame
+    std::optional<int> finalFrame;          // +KFF / Final_Frame
+    double initialClock = 0.0;              // +KI / Initial_Clock
+    double finalClock = 1.0;                // +KF / Final_Clock
+    std::optional<double> subsetStartFrame; // +SF / Subset_Start_Frame: a frame, or a fraction of them
+    std::optional<double> subsetEndFrame;   // +EF / Subset_End_Frame
+    int frameStep = 1;                      // +STP / Frame_Step
+    bool cyclicAnimation = false;           // +KC / Cyclic_Animation
 
     std::filesystem::path includeHeader;    // +HI / Include_Header: read before the scene; empty: none
     std::optional<double> languageVersion;  // +MV / Version: the #version the scene starts with

@@ -91,13 +91,13 @@ std::filesystem::path renderReference(const ReferenceRequest& request, const std
         if (std::filesystem::exists(cached)) return cached;
     }
 
-    const auto picture = std::filesystem::absolute(scratch / "povray.png");
+    const auto picture = std::filesystem::absolute(scratch / request.pictureName);
     const auto log = scratch / "povray.log";
     std::vector<std::string> arguments{"povray"};
     arguments.insert(arguments.end(), request.switches.begin(), request.switches.end());
     // Ours come last so that they win: the scene, a PNG of our choosing, and no display window.
     arguments.push_back("+I" + scene.string());
-    arguments.push_back("+O" + picture.string());
+    arguments.push_back("+O" + std::filesystem::absolute(scratch / "povray.png").string());
     arguments.push_back("+FN");
     arguments.push_back("-D");
     arguments.push_back("-P");

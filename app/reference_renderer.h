@@ -14,6 +14,8 @@ struct ReferenceRequest {
     std::vector<std::string> switches;       // as the user gave them, less +I and +O
     std::vector<std::filesystem::path> inputs;  // every file the scene read, for the cache key
     std::filesystem::path cacheFolder;       // empty: no cache
+    // What POV-Ray names its picture when told +Opovray.png: povray03.png for frame 3 of an animation.
+    std::filesystem::path pictureName = "povray.png";
 };
 
 // Renders with `povray` from the scene's folder (POV-Ray finds includes relative to where it runs) to

@@ -12,7 +12,8 @@ const char* const kUsage = R"(usage: povtrace [switches] [scene.pov] [file.ini .
                         [--sheet FILE] [--reference-cache DIR]
 
 Switches are POV-Ray's: +Iscene.pov +Oout.png +W320 +H240 +A0.3 +AM2 +R3 +J -J +WT4 +Lpath
-+FN +FN16 +FT +FP +FE +FH +UA +D -D +V -V +P +K1.0 +SR +ER +SC +EC Declare=Name=Value.
++FN +FN16 +FT +FP +FE +FH +UA +D -D +V -V +P +K1.0 +SR +ER +SC +EC Declare=Name=Value,
+and animation: +KFI1 +KFF10 +KI0 +KF1 +SF3 +EF5 +STP2 +KC (each frame to scene01.png, ...).
 With no scene, povtrace renders its built-in showcase scene.
 )";
 
@@ -44,17 +45,21 @@ int runRender(const std::vector<std::string>& arguments) {
         std::cout << kUsage;
         return 0;
     }
-    SourceManager sources;
-    try {
-        const RenderedPicture picture = renderPicture(*options, sources, std::cerr);
-        if (options->outputToFile) {
-            const auto path = outputPath(*options);
-            writeImage(path, picture.image, picture.write);
-            if (options->verbose) std::cerr << "povtrace: wrote " << path.string() << '\n';
+    // Each frame of an animation is parsed afresh, as POV-Ray does; the first failure ends the run.
+    const AnimationPlan plan = planAnimation(*options);
+    for (const AnimationFrame& frame : plan.frames) {
+        SourceManager sources;
+        try {
+            const RenderedPicture picture = renderPicture(*options, frame, sources, std::cerr);
+            if (options->outputToFile) {
+                const auto path = frameOutputPath(outputPath(*options), plan, frame);
+                writeImage(path, picture.image, picture.write);
+                if (options->verbose) std::cerr << "povtrace: wrote " << path.string() << '\n';
+            }
+        } catch (const std::exception& error) {
+            reportFailure(error, sources);
+            return 1;
         }
-    } catch (const std::exception& error) {
-        reportFailure(error, sources);
-        return 1;
     }
     return 0;
 }

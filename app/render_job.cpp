@@ -32,11 +32,11 @@ FileFormat formatFor(char letter) {
     }
 }
 
-ParseOptions parseOptionsFor(const Options& options) {
+ParseOptions parseOptionsFor(const Options& options, const AnimationFrame& frame) {
     ParseOptions parse;
     parse.libraryPaths = options.libraryPaths;
     parse.libraryPaths.emplace_back(POVTRACE_INCLUDE_DIR);
-    parse.clock = options.clock;
+    parse.frame = frame;
     parse.inputFileName = options.inputFile.string();
     parse.imageWidth = options.width;
     parse.imageHeight = options.height;
@@ -91,7 +91,8 @@ std::filesystem::path outputPath(const Options& options) {
     return defaultOutputFile(options);
 }
 
-RenderedPicture renderPicture(const Options& options, SourceManager& sources, std::ostream& log) {
+RenderedPicture renderPicture(const Options& options, const AnimationFrame& frame, SourceManager& sources,
+                              std::ostream& log) {
     FileId file;
     if (options.inputFile.empty()) {
         file = sources.add("showcase.pov", std::string(kDefaultScene));
@@ -101,7 +102,7 @@ RenderedPicture renderPicture(const Options& options, SourceManager& sources, st
         if (!loaded) throw std::runtime_error("cannot open scene file '" + options.inputFile.string() + "'");
         file = *loaded;
     }
-    ParseResult parsed = parseScene(sources, file, parseOptionsFor(options));
+    ParseResult parsed = parseScene(sources, file, parseOptionsFor(options, frame));
     for (const Diagnostic& warning : parsed.warnings) log << formatDiagnostic(warning, sources);
 
     RenderedPicture picture;

@@ -25,11 +25,24 @@
 
 namespace povtrace {
 
+// What a scene sees of the animation: clock, clock_on, clock_delta, frame_number, initial_frame,
+// final_frame, initial_clock and final_clock. A still has frame 0 and zero for all but the clock.
+struct AnimationFrame {
+    double clock = 0.0;
+    bool clockOn = false;
+    double clockDelta = 0.0;
+    int frameNumber = 0;
+    int initialFrame = 0;
+    int finalFrame = 0;
+    double initialClock = 0.0;
+    double finalClock = 0.0;
+};
+
 struct ParseOptions {
     std::vector<std::filesystem::path> libraryPaths;  // searched for #include, after the scene's folder
     // Identifiers declared before the scene is read (POV-Ray's Declare=Name=Value).
     std::vector<std::pair<std::string, Value>> declarations;
-    double clock = 0.0;
+    AnimationFrame frame;
     std::string inputFileName;  // input_file_name, as the scene sees it
     int imageWidth = 160;  // image_width and image_height, as the scene sees them
     int imageHeight = 120;

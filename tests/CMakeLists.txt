@@ -6,8 +6,10 @@ add_executable(povtrace_unit_tests
   diagnostic_test.cpp
   options_test.cpp
   builtins_test.cpp
+  animation_test.cpp
 )
-target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_options GTest::gtest_main)
+target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_options povtrace_app
+  GTest::gtest_main)
 target_compile_definitions(povtrace_unit_tests PRIVATE
   POVTRACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(povtrace_unit_tests DISCOVERY_TIMEOUT 30)

@@ -571,7 +571,7 @@ TEST(Options, PovRayOptionsThatDoNotChangeThePictureAreSilent) {
 }
 
 TEST(Options, PovRayOptionsThatPovtraceLacksWarn) {
-    for (const char* argument : {"+C", "+UF", "+KFF10", "+GIrerun.ini", "+TH", "+RFI", "+RFO", "+Q4",
+    for (const char* argument : {"+C", "+UF", "+GIrerun.ini", "+TH", "+RFI", "+RFO", "+Q4",
                                  "Create_Ini=on", "Dither=on", "Grayscale_Output=on", "Quality=2",
                                  "Pre_Scene_Command=make", "Buffer_Output=on", "Histogram_Type=C"}) {
         OptionParser parser = parse({argument});
