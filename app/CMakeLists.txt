@@ -10,6 +10,7 @@ configure_file(default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cp
 
 add_library(povtrace_app STATIC
   animation.cpp
+  debug_stream.cpp
   render_job.cpp
   render_command.cpp
   compare_command.cpp

@@ -112,7 +112,8 @@ int runCompare(const std::vector<std::string>& arguments) {
     SourceManager sources;
     Image ours, reference;
     try {
-        RenderedPicture picture = renderPicture(*options, frame, sources, std::cerr);
+        DebugStream debug({}, options->debugConsole);  // compare writes no debug file
+        RenderedPicture picture = renderPicture(*options, frame, debug, sources, std::cerr);
         // Both pictures are compared as 8-bit PNG file values, whatever the switches asked for.
         picture.write.format = FileFormat::Png;
         writeImage(scratch / "povtrace.png", picture.image, picture.write);

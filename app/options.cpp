@@ -391,6 +391,12 @@ void addLibraryPath(Setting& s) {
     if (std::find(paths.begin(), paths.end(), fs::path(s.value)) == paths.end()) paths.emplace_back(s.value);
 }
 
+void setDebugFile(Setting& s) {
+    // A bare +GD names no file (POV-Ray 3.7 then writes none); Debug_File=off neither.
+    if (!s.hasValue || !s.on || (!s.fromSwitch && isBoolWord(s.value) && !povrayTruth(s.value))) return;
+    s.options.debugFile = s.value;
+}
+
 // Options that do not change povtrace's picture: checked as POV-Ray checks them, then dropped.
 void ignore(Setting&) {}
 void ignoreBool(Setting& s) {
@@ -475,8 +481,8 @@ const OptionSpec kOptions[] = {
     // Accepted and ignored: they tune speed, memory or console output, not the picture.
     {"All_Console", nullptr, Param::None, nullptr, ignoreBool},
     {"All_File", "GA", Param::Optional, nullptr, ignore},
-    {"Debug_Console", nullptr, Param::None, nullptr, ignoreBool},
-    {"Debug_File", "GD", Param::Optional, nullptr, ignore},
+    {"Debug_Console", nullptr, Param::None, &Options::debugConsole, nullptr},
+    {"Debug_File", "GD", Param::Optional, nullptr, setDebugFile},
     {"Fatal_Console", nullptr, Param::None, nullptr, ignoreBool},
     {"Fatal_File", "GF", Param::Optional, nullptr, ignore},
     {"Render_Console", nullptr, Param::None, nullptr, ignoreBool},

@@ -55,6 +55,11 @@ struct Options {
     std::optional<double> displayGamma;    // Display_Gamma; unset: sRGB (Display_Gamma=sRGB unsets it)
     std::optional<std::string> fileGamma;  // File_Gamma: "sRGB" or a positive number ("2.2"); unset: sRGB
 
+    // +GDname / Debug_File: the #debug stream also goes to this file, wrapped at 80 columns as POV-Ray
+    // writes it; a relative name is beside the output picture. Empty: no file.
+    std::filesystem::path debugFile;
+    bool debugConsole = true;  // Debug_Console: the #debug stream on stderr
+
     double clock = 0.0;  // +K / Clock
     bool clockGiven = false;  // clock_on is true in a still only when Clock was given
 

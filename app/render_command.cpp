@@ -3,7 +3,9 @@
 #include "app/render_job.h"
 #include "lexer/diagnostic.h"
 
+#include <iomanip>
 #include <iostream>
+#include <optional>
 
 namespace povtrace {
 
@@ -47,15 +49,25 @@ int runRender(const std::vector<std::string>& arguments) {
     }
     // Each frame of an animation is parsed afresh, as POV-Ray does; the first failure ends the run.
     const AnimationPlan plan = planAnimation(*options);
+    std::optional<DebugStream> debug;
+    try {
+        debug.emplace(debugFilePath(*options), options->debugConsole);
+    } catch (const std::exception& error) {
+        std::cerr << "povtrace: error: " << error.what() << '\n';
+        return 1;
+    }
     for (const AnimationFrame& frame : plan.frames) {
         SourceManager sources;
         try {
-            const RenderedPicture picture = renderPicture(*options, frame, sources, std::cerr);
+            const RenderedPicture picture = renderPicture(*options, frame, *debug, sources, std::cerr);
             if (options->outputToFile) {
                 const auto path = frameOutputPath(outputPath(*options), plan, frame);
                 writeImage(path, picture.image, picture.write);
                 if (options->verbose) std::cerr << "povtrace: wrote " << path.string() << '\n';
             }
+            // As POV-Ray's statistics, for tools that compare the two (bench/, the conformance run).
+            std::cerr << "povtrace: parse time " << std::fixed << std::setprecision(3) << picture.parseSeconds
+                      << " s, trace time " << picture.traceSeconds << " s\n" << std::defaultfloat;
         } catch (const std::exception& error) {
             reportFailure(error, sources);
             return 1;

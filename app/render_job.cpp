@@ -7,6 +7,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <iostream>
 #include <ostream>
 #include <stdexcept>
@@ -32,7 +33,7 @@ FileFormat formatFor(char letter) {
     }
 }
 
-ParseOptions parseOptionsFor(const Options& options, const AnimationFrame& frame) {
+ParseOptions parseOptionsFor(const Options& options, const AnimationFrame& frame, DebugStream& debug) {
     ParseOptions parse;
     parse.libraryPaths = options.libraryPaths;
     parse.libraryPaths.emplace_back(POVTRACE_INCLUDE_DIR);
@@ -43,8 +44,7 @@ ParseOptions parseOptionsFor(const Options& options, const AnimationFrame& frame
     for (const auto& declaration : options.declarations)
         parse.declarations.emplace_back(declaration.name, declaration.isString ? Value(declaration.text)
                                                                                : Value(declaration.number));
-    // POV-Ray prints #debug text on the console as it parses.
-    parse.debugOutput = [](const std::string& text) { std::cerr << text << std::flush; };
+    parse.debugOutput = [&debug](const std::string& text) { debug.print(text); };
     return parse;
 }
 
@@ -91,8 +91,14 @@ std::filesystem::path outputPath(const Options& options) {
     return defaultOutputFile(options);
 }
 
-RenderedPicture renderPicture(const Options& options, const AnimationFrame& frame, SourceManager& sources,
-                              std::ostream& log) {
+std::filesystem::path debugFilePath(const Options& options) {
+    if (options.debugFile.empty() || options.debugFile.is_absolute() || !options.outputToFile)
+        return options.debugFile;
+    return outputPath(options).parent_path() / options.debugFile;
+}
+
+RenderedPicture renderPicture(const Options& options, const AnimationFrame& frame, DebugStream& debug,
+                              SourceManager& sources, std::ostream& log) {
     FileId file;
     if (options.inputFile.empty()) {
         file = sources.add("showcase.pov", std::string(kDefaultScene));
@@ -102,11 +108,16 @@ RenderedPicture renderPicture(const Options& options, const AnimationFrame& fram
         if (!loaded) throw std::runtime_error("cannot open scene file '" + options.inputFile.string() + "'");
         file = *loaded;
     }
-    ParseResult parsed = parseScene(sources, file, parseOptionsFor(options, frame));
+    using Clock = std::chrono::steady_clock;
+    const auto parseStart = Clock::now();
+    ParseResult parsed = parseScene(sources, file, parseOptionsFor(options, frame, debug));
+    const auto traceStart = Clock::now();
     for (const Diagnostic& warning : parsed.warnings) log << formatDiagnostic(warning, sources);
 
     RenderedPicture picture;
     picture.image = render(parsed.scene, renderSettingsFor(options));
+    picture.parseSeconds = std::chrono::duration<double>(traceStart - parseStart).count();
+    picture.traceSeconds = std::chrono::duration<double>(Clock::now() - traceStart).count();
     picture.write = writeSettingsFor(options);
     picture.write.encoding = fileEncoding(gammaPolicy(parsed.scene), options.fileGamma);
     return picture;

@@ -7,6 +7,7 @@ add_executable(povtrace_unit_tests
   options_test.cpp
   builtins_test.cpp
   animation_test.cpp
+  debug_stream_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_options povtrace_app
   GTest::gtest_main)
