@@ -1,26 +1,31 @@
 #pragma once
 // Scene things that an identifier can name: `#declare Ball = sphere { ... }` and the like.
 
+#include "scene/function.h"
 #include "scene/scene.h"
 
+#include <memory>
 #include <string>
 #include <variant>
 
 namespace povtrace {
 
-// Something declared that the scene model does not hold yet (a color_map, a function, a fog...):
+// Something declared that the scene model does not hold yet (a color_map, a fog...):
 // its block was read, and it is remembered by the keyword that made it.
 struct UnmodelledThing {
     std::string keyword;
 };
 
 struct DeclaredThing {
-    std::variant<SceneObject, LightSource, Texture, Pigment, Finish, Camera, Transform, UnmodelledThing> thing;
+    std::variant<SceneObject, LightSource, Texture, Pigment, Finish, Camera, Transform,
+                 std::shared_ptr<const Function>, std::shared_ptr<const VectorFunction>, UnmodelledThing>
+        thing;
 
     // "object", "light_source", "texture", ...: what a message calls it.
     std::string kindName() const {
         if (const auto* unmodelled = std::get_if<UnmodelledThing>(&thing)) return unmodelled->keyword;
-        static constexpr const char* names[] = {"object", "light_source", "texture", "pigment", "finish", "camera", "transform"};
+        static constexpr const char* names[] = {"object", "light_source", "texture", "pigment", "finish", "camera", "transform",
+                                                "function", "vector function"};
         return names[thing.index()];
     }
 };

@@ -83,6 +83,9 @@ void Parser::directiveDeclare(const Token& directive, bool isLocal) {
     if (name.is(TokenKind::Keyword))
         throw SceneError(name.location, "'" + name.text + "' is a reserved word and cannot be declared");
     if (!name.is(TokenKind::Identifier)) unexpected(name, "an identifier after " + directive.text);
+    // POV-Ray will not redeclare a visible function, not even as a macro's #local: #undef it first.
+    if (const Symbol* old = symbols_.lookup(name.text); old && old->value && isFunction(*old->value))
+        throw SceneError(name.location, "redeclaring a function is not allowed; #undef '" + name.text + "' first");
 
     if (peekRaw().is(TokenKind::LeftBracket)) {
         // An array element: #declare A[i][j] = value

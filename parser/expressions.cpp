@@ -231,7 +231,10 @@ Value Parser::parsePrimary() {
     case TokenKind::LeftAngle: return parseVectorLiteral();
     case TokenKind::Identifier: {
         const Token name = take();
-        return parseIdentifierValue(name);
+        Value value = parseIdentifierValue(name);
+        // A declared function followed by '(' is a call; alone it is the function (`#declare G = F;`).
+        if (isFunction(value) && peekOperator().is(TokenKind::LeftParen)) return callFunction(name, value);
+        return value;
     }
     case TokenKind::Keyword: break;
     default: unexpected(next, "a number, vector, string or identifier");

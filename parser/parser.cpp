@@ -269,18 +269,7 @@ Value Parser::parseRValue() {
             skipBlock(keyword);
             return Value(std::make_shared<const DeclaredThing>(DeclaredThing{UnmodelledThing{keyword.text}}));
         }
-        case Keyword::Function: {
-            // function { ... } or function(x, y, ...) { ... }
-            const Token keyword = take();
-            if (accept(TokenKind::LeftParen)) {
-                while (!accept(TokenKind::RightParen)) {
-                    if (peek().is(TokenKind::EndOfFile)) unexpected(peek(), "')' to close the parameters");
-                    take();
-                }
-            }
-            skipBlock(keyword);
-            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{UnmodelledThing{keyword.text}}));
-        }
+        case Keyword::Function: return parseFunctionDeclaration();
         case Keyword::Camera: {
             const Camera saved = scene_.camera;
             parseCamera();

@@ -123,6 +123,18 @@ private:
     bool isDefined(const Token& directive);
     Value parseRValue();  // the right-hand side of #declare: any value, colour or scene thing
 
+    // ---- User functions (functions.cpp; the compiler is FunctionCompiler there)
+    friend class FunctionCompiler;
+    // `function [(params)] { ... }`, at the keyword: a float function or a vector function.
+    Value parseFunctionDeclaration();
+    // The same where only a float function will do (isosurface, parametric, function patterns).
+    std::shared_ptr<const Function> parseFloatFunction();
+    std::shared_ptr<const VectorFunction> parseSplineFunction();  // `spline { ... }` inside function { }
+    static bool isFunction(const Value& value);
+    // `F(1, 2, 3)` in an ordinary expression, `value` a declared function: a float, or a vector or
+    // colour for a vector function.
+    Value callFunction(const Token& name, const Value& value);
+
     // ---- Expressions (expressions.cpp), lowest precedence first
     Value parseExpression();
     Value parseConditional();

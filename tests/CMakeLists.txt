@@ -8,6 +8,7 @@ add_executable(povtrace_unit_tests
   builtins_test.cpp
   animation_test.cpp
   debug_stream_test.cpp
+  function_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_options povtrace_app
   GTest::gtest_main)

@@ -1,0 +1,4 @@
+#version 3.7;
+#declare F = function(a, b) { a*10 + b }
+#declare G = F(1, 2, 3);
+// expect error: 3:20
