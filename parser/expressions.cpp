@@ -4,6 +4,7 @@
 #include "parser/array.h"
 #include "parser/builtins.h"
 #include "parser/parser.h"
+#include "scene/noise.h"
 
 #include <cmath>
 #include <vector>
@@ -266,6 +267,22 @@ Value Parser::parsePrimary() {
     // Without #version, POV-Ray 3.7 reports 3.7 here although it parses as 3.62 would.
     case Keyword::Version: take(); return Value(versionGiven_ ? scene_.languageVersion : 3.7);
     case Keyword::Array: return parseArrayDeclaration();
+    case Keyword::Vturbulence: {
+        // vturbulence(LAMBDA, OMEGA, OCTAVES, POINT): the vector turbulence that warps use.
+        const Token function = take();
+        expect(TokenKind::LeftParen, "after vturbulence");
+        TurbulenceParameters turbulence;
+        turbulence.lambda = parseFloat();
+        acceptComma();
+        turbulence.omega = parseFloat();
+        acceptComma();
+        turbulence.octaves = povrayInt(parseFloat());
+        acceptComma();
+        const glm::dvec3 point = parseVector();
+        expect(TokenKind::RightParen, "to close vturbulence()");
+        (void)function;
+        return Value(VectorValue::of(dturbulence(point, turbulence)));
+    }
     case Keyword::Dimensions: case Keyword::DimensionSize: case Keyword::Defined: {
         const Token function = take();
         expect(TokenKind::LeftParen, ("after " + function.text).c_str());

@@ -592,6 +592,17 @@ Value Parser::parseFunctionDeclaration() {
     const auto asValue = [](auto function) {
         return Value(std::make_shared<const DeclaredThing>(DeclaredThing{std::move(function)}));
     };
+    // A pattern's or pigment's block, read (directives and all) but not modelled: it is reported where
+    // it is used, not here, since functions.inc declares many that a scene never calls.
+    const auto skipUnmodelled = [&](const Token& block) {
+        expect(TokenKind::LeftBrace, ("after '" + block.text + "'").c_str());
+        for (int depth = 1; depth > 0;) {
+            const Token token = take();
+            if (token.is(TokenKind::EndOfFile)) throw SceneError(block.location, "'" + block.text + "' block never ends");
+            if (token.is(TokenKind::LeftBrace)) ++depth;
+            if (token.is(TokenKind::RightBrace)) --depth;
+        }
+    };
     std::optional<Value> result;
     const Token& first = peek();
     if (first.is(Keyword::Internal)) {
@@ -604,13 +615,13 @@ Value Parser::parseFunctionDeclaration() {
         result = asValue(std::shared_ptr<const Function>(std::move(function)));
     } else if (first.is(Keyword::Pattern)) {
         // A pattern's value at x, y, z; patterns are not evaluated here yet.
-        skipBlock(take());
+        skipUnmodelled(take());
         Function::Builder builder({"x", "y", "z"});
         for (int i = 0; i < 3; ++i) builder.emit(FunctionOp::Parameter, i);
         builder.emit(FunctionOp::CallVector, builder.addVectorCall(std::make_shared<UnsupportedVectorFunction>("pattern", 3, 1)), 0);
         result = asValue(builder.finish());
     } else if (first.is(Keyword::Pigment)) {
-        skipBlock(take());
+        skipUnmodelled(take());
         result = asValue(std::shared_ptr<const VectorFunction>(std::make_shared<UnsupportedVectorFunction>("pigment", 3, 5)));
     } else if (first.is(Keyword::Transform)) {
         take();
@@ -668,9 +679,11 @@ Value Parser::callFunction(const Token& name, const Value& value) {
         throw SceneError(name.location, "'" + name.text +
                                             "' is built on a pattern or pigment, and evaluating those in functions is "
                                             "not supported yet");
-    if (function) return Value((*function)->evaluate(arguments));
+    FunctionContext context;
+    context.noiseGenerator = scene_.globals.noiseGenerator.value_or(scene_.languageVersion < 3.5 ? 1 : 2);
+    if (function) return Value((*function)->evaluate(arguments, context));
     double result[5] = {};
-    (*vector)->evaluate(arguments, result);
+    (*vector)->evaluate(arguments, result, context);
     if ((*vector)->resultSize() == 5) return Value(ColorValue{{result[0], result[1], result[2], result[3], result[4]}});
     VectorValue v;
     v.size = std::max(2, (*vector)->resultSize());

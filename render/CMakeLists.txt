@@ -2,7 +2,6 @@ add_library(povtrace_render STATIC
   intersect.cpp
   tracer.cpp
   gamma.cpp
-  hash_table.cpp
   jitter.cpp
   renderer.cpp
 )

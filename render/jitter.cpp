@@ -1,6 +1,6 @@
 #include "render/jitter.h"
 
-#include "render/hash_table.h"
+#include "scene/hash_table.h"
 
 namespace povtrace {
 

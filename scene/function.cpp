@@ -71,23 +71,23 @@ double applyMath2(MathFunction2 f, double a, double b) {
     return 0.0;
 }
 
-double Function::operator()(double x, double y, double z) const {
+double Function::operator()(double x, double y, double z, const FunctionContext& context) const {
     if (parameterCount() <= 3) {
         const double arguments[3] = {x, y, z};
-        return evaluate(arguments);
+        return evaluate(arguments, context);
     }
     double arguments[kMaxFunctionParameters] = {x, y, z};
-    return evaluate(arguments);
+    return evaluate(arguments, context);
 }
 
-double Function::evaluate(const double* arguments) const {
+double Function::evaluate(const double* arguments, const FunctionContext& context) const {
     if (internal_ >= 0) {
         // Library functions may overwrite their arguments (they rotate x and y in place, as POV-Ray's
         // do), so they get a copy.
         const InternalFunction& library = internalFunctions()[std::size_t(internal_)];
         double copy[kMaxFunctionParameters];
         std::copy(arguments, arguments + library.parameterCount, copy);
-        return library.evaluate(copy);
+        return library.evaluate(copy, context);
     }
 
     double stack[kStackCapacity];
@@ -139,7 +139,7 @@ double Function::evaluate(const double* arguments) const {
         case FunctionOp::Call: {
             const Function& callee = *calls_[std::size_t(in.a)];
             top -= callee.parameterCount();
-            stack[top + 1] = callee.evaluate(&stack[top + 1]);
+            stack[top + 1] = callee.evaluate(&stack[top + 1], context);
             ++top;
             break;
         }
@@ -147,7 +147,7 @@ double Function::evaluate(const double* arguments) const {
             const VectorFunction& callee = *vectorCalls_[std::size_t(in.a)];
             top -= callee.parameterCount();
             double result[5] = {0, 0, 0, 0, 0};
-            callee.evaluate(&stack[top + 1], result);
+            callee.evaluate(&stack[top + 1], result, context);
             stack[++top] = in.op == FunctionOp::CallVector
                                ? result[in.b]
                                : result[0] * 0.297 + result[1] * 0.589 + result[2] * 0.114;

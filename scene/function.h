@@ -26,6 +26,11 @@ namespace povtrace {
 // Most parameters a function may have (POV-Ray's limit).
 inline constexpr int kMaxFunctionParameters = 56;
 
+// What a function may read of the scene besides its arguments.
+struct FunctionContext {
+    int noiseGenerator = 2;  // global_settings { noise_generator }: f_noise3d and friends
+};
+
 class VectorFunction {
 public:
     virtual ~VectorFunction() = default;
@@ -34,7 +39,7 @@ public:
     // size for splines.
     virtual int resultSize() const = 0;
     // `arguments` has parameterCount() values; `result` room for 5.
-    virtual void evaluate(const double* arguments, double* result) const = 0;
+    virtual void evaluate(const double* arguments, double* result, const FunctionContext& context) const = 0;
     // False where the value cannot be computed yet (pigment functions until patterns are evaluated):
     // evaluate() then gives zeros, and the parser refuses to call it.
     virtual bool supported() const { return true; }
@@ -95,10 +100,12 @@ public:
     const std::vector<std::string>& parameterNames() const { return parameterNames_; }
 
     // `arguments` holds parameterCount() values. Does not allocate.
-    double evaluate(const double* arguments) const;
-    double evaluate(std::span<const double> arguments) const { return evaluate(arguments.data()); }
+    double evaluate(const double* arguments, const FunctionContext& context = {}) const;
+    double evaluate(std::span<const double> arguments, const FunctionContext& context = {}) const {
+        return evaluate(arguments.data(), context);
+    }
     // For the common function of x, y, z. Extra parameters are 0.
-    double operator()(double x, double y, double z) const;
+    double operator()(double x, double y, double z, const FunctionContext& context = {}) const;
 
     // Whether evaluate() computes the value; false for functions built on a pattern or pigment that
     // cannot be evaluated yet (they give 0).

@@ -3,6 +3,8 @@
 // `#declare f_torus = function { internal(70) }`. Each takes x, y, z and then its own parameters;
 // the formulas are POV-Ray 3.7's (its fnintern.cpp), written anew.
 
+#include "scene/function.h"
+
 #include <vector>
 
 namespace povtrace {
@@ -11,7 +13,7 @@ struct InternalFunction {
     const char* name;    // functions.inc's name, for messages
     int parameterCount;  // x, y, z included
     // Takes parameterCount values, which it may overwrite.
-    double (*evaluate)(double* arguments);
+    double (*evaluate)(double* arguments, const FunctionContext& context);
     bool supported = true;  // false: gives 0 (f_pattern, whose pattern is not evaluated here)
 };
 

@@ -15,7 +15,7 @@ public:
     explicit TransformFunction(Transform transform) : transform_(transform) {}
     int parameterCount() const override { return 3; }
     int resultSize() const override { return 3; }
-    void evaluate(const double* arguments, double* result) const override {
+    void evaluate(const double* arguments, double* result, const FunctionContext&) const override {
         const glm::dvec3 p = transform_.point({arguments[0], arguments[1], arguments[2]});
         result[0] = p.x, result[1] = p.y, result[2] = p.z;
     }
@@ -34,7 +34,7 @@ public:
         : kind_(std::move(kind)), parameterCount_(parameterCount), resultSize_(resultSize) {}
     int parameterCount() const override { return parameterCount_; }
     int resultSize() const override { return resultSize_; }
-    void evaluate(const double*, double* result) const override {
+    void evaluate(const double*, double* result, const FunctionContext&) const override {
         for (int i = 0; i < resultSize_; ++i) result[i] = 0.0;
     }
     bool supported() const override { return false; }

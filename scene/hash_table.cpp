@@ -1,4 +1,4 @@
-#include "render/hash_table.h"
+#include "scene/hash_table.h"
 
 namespace povtrace {
 
