@@ -7,6 +7,7 @@ add_library(povtrace_parser STATIC
   directives.cpp
   expressions.cpp
   functions.cpp
+  splines.cpp
 )
 target_include_directories(povtrace_parser PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povtrace_parser PUBLIC povtrace_lexer povtrace_scene)

@@ -3,6 +3,7 @@
 
 #include "scene/function.h"
 #include "scene/scene.h"
+#include "scene/spline.h"
 
 #include <memory>
 #include <string>
@@ -18,14 +19,15 @@ struct UnmodelledThing {
 
 struct DeclaredThing {
     std::variant<SceneObject, LightSource, Texture, Pigment, Finish, Camera, Transform,
-                 std::shared_ptr<const Function>, std::shared_ptr<const VectorFunction>, UnmodelledThing>
+                 std::shared_ptr<const Function>, std::shared_ptr<const VectorFunction>,
+                 std::shared_ptr<const Spline>, UnmodelledThing>
         thing;
 
     // "object", "light_source", "texture", ...: what a message calls it.
     std::string kindName() const {
         if (const auto* unmodelled = std::get_if<UnmodelledThing>(&thing)) return unmodelled->keyword;
         static constexpr const char* names[] = {"object", "light_source", "texture", "pigment", "finish", "camera", "transform",
-                                                "function", "vector function"};
+                                                "function", "vector function", "spline"};
         return names[thing.index()];
     }
 };

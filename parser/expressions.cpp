@@ -235,6 +235,7 @@ Value Parser::parsePrimary() {
         Value value = parseIdentifierValue(name);
         // A declared function followed by '(' is a call; alone it is the function (`#declare G = F;`).
         if (isFunction(value) && peekOperator().is(TokenKind::LeftParen)) return callFunction(name, value);
+        if (isSpline(value) && peekOperator().is(TokenKind::LeftParen)) return callSpline(name, value);
         return value;
     }
     case TokenKind::Keyword: break;

@@ -18,6 +18,7 @@
 
 #include "parser/array.h"
 #include "parser/parser.h"
+#include "scene/spline.h"
 #include "scene/vector_functions.h"
 
 #include <cmath>
@@ -647,9 +648,7 @@ std::shared_ptr<const Function> Parser::parseFloatFunction() {
 }
 
 std::shared_ptr<const VectorFunction> Parser::parseSplineFunction() {
-    // Splines come with scene/spline.h; until then the block is read and kept as unsupported.
-    skipBlock(take());
-    return std::make_shared<UnsupportedVectorFunction>("spline", 1, 3);
+    return std::make_shared<SplineFunction>(parseSpline());
 }
 
 bool Parser::isFunction(const Value& value) {

@@ -263,13 +263,13 @@ Value Parser::parseRValue() {
         case Keyword::ColorMap: case Keyword::ColourMap: case Keyword::PigmentMap: case Keyword::NormalMap:
         case Keyword::TextureMap: case Keyword::SlopeMap: case Keyword::DensityMap: case Keyword::MaterialMap:
         case Keyword::Normal: case Keyword::Interior: case Keyword::Material: case Keyword::Media:
-        case Keyword::Density: case Keyword::Fog: case Keyword::Rainbow: case Keyword::SkySphere:
-        case Keyword::Spline: {
+        case Keyword::Density: case Keyword::Fog: case Keyword::Rainbow: case Keyword::SkySphere: {
             const Token keyword = take();
             skipBlock(keyword);
             return Value(std::make_shared<const DeclaredThing>(DeclaredThing{UnmodelledThing{keyword.text}}));
         }
         case Keyword::Function: return parseFunctionDeclaration();
+        case Keyword::Spline: return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseSpline()}));
         case Keyword::Camera: {
             const Camera saved = scene_.camera;
             parseCamera();

@@ -135,6 +135,11 @@ private:
     // colour for a vector function.
     Value callFunction(const Token& name, const Value& value);
 
+    // ---- Splines (splines.cpp)
+    std::shared_ptr<const Spline> parseSpline();  // `spline { ... }`, at the keyword
+    static bool isSpline(const Value& value);
+    Value callSpline(const Token& name, const Value& value);  // S(t) or S(t, KIND)
+
     // ---- Expressions (expressions.cpp), lowest precedence first
     Value parseExpression();
     Value parseConditional();
