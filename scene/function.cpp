@@ -90,44 +90,50 @@ double Function::evaluate(const double* arguments, const FunctionContext& contex
         return library.evaluate(copy, context);
     }
 
+    // The top of the stack lives in `top`, the values below it in stack[1 .. sp - 1] (stack[0] holds
+    // the meaningless value that sat in `top` before the first push): one memory access less per op.
     double stack[kStackCapacity];
     double locals[kLocalCapacity];
-    int top = -1;  // index of the top of the stack
+    double top = 0.0;
+    int sp = 0;
+    const auto push = [&](double v) {
+        stack[sp++] = top;
+        top = v;
+    };
+    const auto pop = [&] { return stack[--sp]; };
     const FunctionInstruction* const program = code_.data();
     for (int pc = 0;; ++pc) {
         const FunctionInstruction& in = program[pc];
         switch (in.op) {
-        case FunctionOp::Constant: stack[++top] = in.k; break;
-        case FunctionOp::Parameter: stack[++top] = arguments[in.a]; break;
-        case FunctionOp::Local: stack[++top] = locals[in.a]; break;
-        case FunctionOp::StoreLocal: locals[in.a] = stack[top--]; break;
-        case FunctionOp::Add: --top; stack[top] += stack[top + 1]; break;
-        case FunctionOp::Subtract: --top; stack[top] -= stack[top + 1]; break;
-        case FunctionOp::Multiply: --top; stack[top] *= stack[top + 1]; break;
-        case FunctionOp::Divide: --top; stack[top] /= stack[top + 1]; break;
-        case FunctionOp::AddConstant: stack[top] += in.k; break;
-        case FunctionOp::MultiplyConstant: stack[top] *= in.k; break;
-        case FunctionOp::Negate: stack[top] = -stack[top]; break;
-        case FunctionOp::Absolute: stack[top] = std::fabs(stack[top]); break;
-        case FunctionOp::Square: stack[top] *= stack[top]; break;
-        case FunctionOp::Equal: --top; stack[top] = stack[top] == stack[top + 1]; break;
-        case FunctionOp::NotEqual: --top; stack[top] = stack[top] != stack[top + 1]; break;
-        case FunctionOp::Less: --top; stack[top] = stack[top] < stack[top + 1]; break;
-        case FunctionOp::LessEqual: --top; stack[top] = stack[top] <= stack[top + 1]; break;
-        case FunctionOp::Greater: --top; stack[top] = stack[top] > stack[top + 1]; break;
-        case FunctionOp::GreaterEqual: --top; stack[top] = stack[top] >= stack[top + 1]; break;
-        case FunctionOp::And: --top; stack[top] = (stack[top] != 0.0) && (stack[top + 1] != 0.0); break;
-        case FunctionOp::Or: --top; stack[top] = (stack[top] != 0.0) || (stack[top + 1] != 0.0); break;
-        case FunctionOp::Math1: stack[top] = applyMath1(MathFunction1(in.a), stack[top]); break;
-        case FunctionOp::Math2:
-            --top;
-            stack[top] = applyMath2(MathFunction2(in.a), stack[top], stack[top + 1]);
-            break;
-        case FunctionOp::Minimum: --top; stack[top] = stack[top + 1] < stack[top] ? stack[top + 1] : stack[top]; break;
-        case FunctionOp::Maximum: --top; stack[top] = stack[top + 1] > stack[top] ? stack[top + 1] : stack[top]; break;
+        case FunctionOp::Constant: push(in.k); break;
+        case FunctionOp::Parameter: push(arguments[in.a]); break;
+        case FunctionOp::Local: push(locals[in.a]); break;
+        case FunctionOp::StoreLocal: locals[in.a] = top; top = pop(); break;
+        case FunctionOp::Add: top = pop() + top; break;
+        case FunctionOp::Subtract: top = pop() - top; break;
+        case FunctionOp::Multiply: top = pop() * top; break;
+        case FunctionOp::Divide: top = pop() / top; break;
+        case FunctionOp::AddConstant: top += in.k; break;
+        case FunctionOp::MultiplyConstant: top *= in.k; break;
+        case FunctionOp::Negate: top = -top; break;
+        case FunctionOp::Absolute: top = std::fabs(top); break;
+        case FunctionOp::Square: top *= top; break;
+        case FunctionOp::Equal: top = pop() == top; break;
+        case FunctionOp::NotEqual: top = pop() != top; break;
+        case FunctionOp::Less: top = pop() < top; break;
+        case FunctionOp::LessEqual: top = pop() <= top; break;
+        case FunctionOp::Greater: top = pop() > top; break;
+        case FunctionOp::GreaterEqual: top = pop() >= top; break;
+        case FunctionOp::And: { const double a = pop(); top = (a != 0.0) && (top != 0.0); break; }
+        case FunctionOp::Or: { const double a = pop(); top = (a != 0.0) || (top != 0.0); break; }
+        case FunctionOp::Math1: top = applyMath1(MathFunction1(in.a), top); break;
+        case FunctionOp::Math2: { const double a = pop(); top = applyMath2(MathFunction2(in.a), a, top); break; }
+        case FunctionOp::Minimum: { const double a = pop(); top = top < a ? top : a; break; }
+        case FunctionOp::Maximum: { const double a = pop(); top = top > a ? top : a; break; }
         case FunctionOp::Jump: pc = in.a - 1; break;
         case FunctionOp::Branch: {
-            const double c = stack[top--];
+            const double c = top;
+            top = pop();
             if (c == 0.0) pc = in.a - 1;
             else if (c > 0.0) pc = in.b - 1;
             break;
@@ -136,24 +142,26 @@ double Function::evaluate(const double* arguments, const FunctionContext& contex
             if (locals[in.a] > locals[in.a + 1]) pc = in.b - 1;
             break;
         case FunctionOp::Increment: locals[in.a] += 1.0; break;
-        case FunctionOp::Call: {
-            const Function& callee = *calls_[std::size_t(in.a)];
-            top -= callee.parameterCount();
-            stack[top + 1] = callee.evaluate(&stack[top + 1], context);
-            ++top;
+        case FunctionOp::Call: case FunctionOp::CallVector: case FunctionOp::CallVectorGray: {
+            // The arguments must lie in one array: the top joins the others, then the call's value
+            // takes the place of the first argument.
+            stack[sp] = top;
+            const bool isFloat = in.op == FunctionOp::Call;
+            const int count = isFloat ? calls_[std::size_t(in.a)]->parameterCount()
+                                      : vectorCalls_[std::size_t(in.a)]->parameterCount();
+            const double* callArguments = &stack[sp + 1 - count];
+            if (isFloat) {
+                top = calls_[std::size_t(in.a)]->evaluate(callArguments, context);
+            } else {
+                double result[5] = {0, 0, 0, 0, 0};
+                vectorCalls_[std::size_t(in.a)]->evaluate(callArguments, result, context);
+                top = in.op == FunctionOp::CallVector ? result[in.b]
+                                                      : result[0] * 0.297 + result[1] * 0.589 + result[2] * 0.114;
+            }
+            sp = sp + 1 - count;
             break;
         }
-        case FunctionOp::CallVector: case FunctionOp::CallVectorGray: {
-            const VectorFunction& callee = *vectorCalls_[std::size_t(in.a)];
-            top -= callee.parameterCount();
-            double result[5] = {0, 0, 0, 0, 0};
-            callee.evaluate(&stack[top + 1], result, context);
-            stack[++top] = in.op == FunctionOp::CallVector
-                               ? result[in.b]
-                               : result[0] * 0.297 + result[1] * 0.589 + result[2] * 0.114;
-            break;
-        }
-        case FunctionOp::Return: return stack[top];
+        case FunctionOp::Return: return top;
         }
     }
 }

@@ -149,8 +149,8 @@ public:
     int allocateLocals(int count);
     void markUnsupported() { function_.supported_ = false; }
 
-    // Whether the stack ever grew beyond Function::kStackCapacity.
-    bool overflowed() const { return maxDepth_ > kStackCapacity; }
+    // Whether the stack would not fit Function::kStackCapacity (the evaluator keeps one slot spare).
+    bool overflowed() const { return maxDepth_ >= kStackCapacity; }
     std::shared_ptr<const Function> finish();
 
 private:
