@@ -4,6 +4,8 @@ add_library(povtrace_parser STATIC
   value.cpp
   builtins.cpp
   parser.cpp
+  lights.cpp
+  camera.cpp
   directives.cpp
   expressions.cpp
   functions.cpp

@@ -72,6 +72,17 @@ void Parser::executeDirective() {
 // ---------------------------------------------------------------------------------------------------
 // Identifiers
 
+void Parser::endDeclaration(const Value& value) {
+    if (peekOperator().is(TokenKind::Semicolon)) {
+        takeRaw();
+        return;
+    }
+    // From 3.5 on a number needs its ';', which ends the expression: the language stays unambiguous.
+    if (value.isNumeric() && scene_.languageVersion >= 3.5)
+        throw SceneError(peekOperator().location, "a #declare of a float, vector or colour needs ';' at its end "
+                                                  "(since #version 3.5), found " + describe(peekOperator()));
+}
+
 void Parser::directiveDeclare(const Token& directive, bool isLocal) {
     // #declare deprecated [once] ["message"] Name = ...: the warning for later uses is not given yet.
     if (peekRaw().is(Keyword::Deprecated)) {
@@ -105,14 +116,15 @@ void Parser::directiveDeclare(const Token& directive, bool isLocal) {
         }
         expect(TokenKind::Equal, "after the array element");
         const SourceLocation where = peek().location;
-        setArrayElement(array, index, parseRValue(), where);
-        acceptSemicolon();
+        Value value = parseRValue();
+        endDeclaration(value);
+        setArrayElement(array, index, std::move(value), where);
         return;
     }
     expect(TokenKind::Equal, "after the identifier");
     Symbol symbol;
     symbol.value = parseRValue();
-    acceptSemicolon();
+    endDeclaration(*symbol.value);
     if (isLocal) symbols_.local(name.text, std::move(symbol));
     else symbols_.declare(name.text, std::move(symbol));
 }

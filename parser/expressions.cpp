@@ -72,7 +72,9 @@ bool Parser::parseCondition() {
     return isTrue(v.number());
 }
 
-Value Parser::parseExpression() { return parseConditional(); }
+// POV-Ray takes '?:', '&', '|' and comparisons only inside parentheses: `#declare A = 1 < 2;` and
+// `select(1 < 2, ...)` are errors there, and `<4 0 0> <0 0 4>` is two vectors, not a comparison.
+Value Parser::parseExpression() { return parseAdditive(); }
 
 Value Parser::parseConditional() {
     Value condition = parseLogical();
@@ -224,7 +226,7 @@ Value Parser::parsePrimary() {
         take();
         const int savedInside = insideVector_;
         insideVector_ = 0;  // inside parentheses a '>' compares again
-        Value inner = parseExpression();
+        Value inner = parseConditional();
         insideVector_ = savedInside;
         expect(TokenKind::RightParen, "to close the parenthesis");
         return inner;
@@ -391,7 +393,8 @@ Value Parser::parseArrayDeclaration() {
                     const SourceLocation where = peek().location;
                     setArrayElement(*array, next++, parseRValue(), where);
                 }
-                if (i + 1 < sizes[dimension]) expect(TokenKind::Comma, "between array elements");
+                // POV-Ray's commas are optional here, as almost everywhere: {"Agate" "Boxed"} is two elements.
+                if (i + 1 < sizes[dimension]) accept(TokenKind::Comma);
             }
             accept(TokenKind::Comma);
             if (!peek().is(TokenKind::RightBrace))

@@ -1,6 +1,7 @@
 #include "parser/parser.h"
 
 #include "parser/array.h"
+#include "parser/lookup.h"
 
 #include <glm/geometric.hpp>
 
@@ -181,6 +182,21 @@ bool Parser::beginsObject(const Token& token) const {
     return token.is(TokenKind::Keyword) && isObjectKeyword(token.keyword);
 }
 
+bool Parser::beginsObjectOrName(const Token& token) const {
+    if (beginsObject(token)) return true;
+    if (!token.is(TokenKind::Identifier)) return false;
+    const Symbol* symbol = symbols_.lookup(token.text);
+    return declared<SceneObject>(symbol) != nullptr;
+}
+
+SceneObject Parser::parseObjectOrName() {
+    if (beginsObject(peek())) return parseObject();
+    const Token name = take();
+    const SceneObject* object = declared<SceneObject>(symbols_.lookup(name.text));
+    if (!object) unexpected(name, "an object");
+    return *object;
+}
+
 void Parser::addToScene(SceneObject object) {
     // A union is its children, each moved by the union's transformation and, where it has none of
     // its own, wearing the union's texture. Other CSG stays whole: it needs the children's insides.
@@ -205,7 +221,7 @@ void Parser::addToScene(SceneObject object) {
 
 void Parser::parseStatement() {
     const Token& token = peek();
-    if (beginsObject(token)) return addToScene(parseObject());
+    if (beginsObjectOrName(token)) return addToScene(parseObjectOrName());
     if (token.is(TokenKind::Keyword)) {
         switch (token.keyword) {
         case Keyword::Camera: return parseCamera();
@@ -285,166 +301,6 @@ Value Parser::parseRValue() {
     return parseExpression();
 }
 
-namespace {
-
-// The declared thing of type T that `name` names, or nullptr.
-template <typename T>
-const T* declared(const Value& value) {
-    if (value.kind() != Value::Kind::Thing) return nullptr;
-    return std::get_if<T>(&value.thing()->thing);
-}
-
-template <typename T>
-const T* declared(const Symbol* symbol) {
-    if (!symbol || !symbol->value) return nullptr;
-    return declared<T>(*symbol->value);
-}
-
-}  // namespace
-
-void Parser::parseCamera() {
-    take();
-    expect(TokenKind::LeftBrace, "after 'camera'");
-    Camera& camera = scene_.camera;
-    if (peek().is(TokenKind::Identifier)) {
-        const Token name = take();
-        const Camera* base = declared<Camera>(symbols_.lookup(name.text));
-        if (!base) throw SceneError(name.location, "'" + name.text + "' is not a camera");
-        camera = *base;
-    }
-    // POV-Ray 3.5 and later apply camera items in a fixed order, whatever order the scene writes them in:
-    // right, direction, angle, up, sky, location, then look_at.
-    std::optional<double> angle;
-    std::optional<glm::dvec3> lookAt;
-    bool otherProjection = false;  // a camera type beyond perspective and orthographic
-    Transform transform;
-    for (;;) {
-        if (parseTransformItem(transform)) continue;
-        const Token token = take();
-        if (token.is(TokenKind::RightBrace)) break;
-        switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
-        case Keyword::Perspective: camera.projection = Projection::Perspective; break;
-        case Keyword::Orthographic: camera.projection = Projection::Orthographic; break;
-        // Camera types and focal blur the renderer does not draw yet: read and reported once.
-        case Keyword::Fisheye: case Keyword::UltraWideAngle: case Keyword::Omnimax: case Keyword::Panoramic:
-        case Keyword::Spherical:
-            otherProjection = true;
-            notRendered(token.location, "camera " + token.text);
-            break;
-        case Keyword::Cylinder:
-            otherProjection = true;
-            parseFloat();
-            notRendered(token.location, "camera cylinder");
-            break;
-        case Keyword::Aperture: case Keyword::BlurSamples: case Keyword::Confidence: case Keyword::Variance:
-            parseFloat();
-            if (token.is(Keyword::BlurSamples) && peekOperator().is(TokenKind::Comma)) {
-                takeRaw();
-                parseFloat();
-            }
-            notRendered(token.location, "camera " + token.text);
-            break;
-        case Keyword::FocalPoint: parseVector(); break;
-        case Keyword::Normal: skipBlock(token); break;
-        case Keyword::Location: camera.location = parseVector(); break;
-        case Keyword::LookAt: lookAt = parseVector(); break;
-        case Keyword::Right: camera.right = parseVector(); break;
-        case Keyword::Up: camera.up = parseVector(); break;
-        case Keyword::Direction: camera.direction = parseVector(); break;
-        case Keyword::Sky: camera.sky = parseVector(); break;
-        case Keyword::Angle: {
-            angle = parseFloat();
-            if (*angle < 0) throw SceneError(token.location, "negative viewing angle");
-            // Only the flat projections need less than 180 degrees; fisheye and the like take more.
-            if (*angle >= 180 && !otherProjection)
-                throw SceneError(token.location, "viewing angle has to be smaller than 180 degrees");
-            break;
-        }
-        default: reject(token, "a camera item or '}'");
-        }
-    }
-    if (angle && *angle > 0) {
-        const double directionLength = glm::length(camera.right) / std::tan(*angle * M_PI / 360.0) / 2.0;
-        camera.direction = glm::normalize(camera.direction) * directionLength;
-    }
-    if (lookAt) {
-        const double directionLength = glm::length(camera.direction);
-        const double upLength = glm::length(camera.up);
-        const double rightLength = glm::length(camera.right);
-        const double handedness = glm::dot(glm::cross(camera.up, camera.direction), camera.right);
-        const glm::dvec3 toTarget = *lookAt - camera.location;
-        if (glm::dot(toTarget, toTarget) < 1e-10)
-            throw SceneError(peek().location, "camera location and look_at point must be different");
-        camera.direction = glm::normalize(toTarget);
-        glm::dvec3 right = glm::cross(camera.sky, camera.direction);
-        if (glm::dot(right, right) < 1e-20) {
-            warn(peek().location, "camera look_at direction and sky direction should differ; using the right vector");
-            right = camera.right;
-        }
-        camera.right = glm::normalize(right);
-        camera.up = glm::cross(camera.direction, camera.right);
-        camera.direction *= directionLength;
-        camera.right *= handedness > 0 ? rightLength : -rightLength;
-        camera.up *= upLength;
-    }
-    // Transformations move the finished camera, whatever their place among the items.
-    camera.location = transform.point(camera.location);
-    camera.direction = transform.direction(camera.direction);
-    camera.right = transform.direction(camera.right);
-    camera.up = transform.direction(camera.up);
-}
-
-LightSource Parser::parseLightSource() {
-    take();
-    expect(TokenKind::LeftBrace, "after 'light_source'");
-    LightSource light;
-    if (peek().is(TokenKind::Identifier)) {
-        const Symbol* symbol = symbols_.lookup(peek().text);
-        if (const LightSource* base = declared<LightSource>(symbol)) {
-            take();
-            light = *base;
-        }
-    }
-    if (!peek().is(TokenKind::RightBrace)) {
-        light.position = parseVector();
-        acceptComma();
-        light.color = parseColor();
-    }
-    Transform transform;
-    for (;;) {
-        if (parseTransformItem(transform)) continue;
-        const Token token = take();
-        if (token.is(TokenKind::RightBrace)) break;
-        switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
-        // Items the renderer does not follow yet: read, and reported once.
-        case Keyword::Shadowless: case Keyword::Spotlight: case Keyword::Cylinder: case Keyword::Parallel:
-        case Keyword::Jitter: case Keyword::Circular: case Keyword::Orient:
-            break;
-        case Keyword::Radius: case Keyword::Falloff: case Keyword::Tightness: case Keyword::FadeDistance:
-        case Keyword::FadePower: case Keyword::Adaptive:
-            parseFloat();
-            break;
-        case Keyword::PointAt: parseVector(); break;
-        case Keyword::AreaLight:
-            parseVector();
-            acceptComma();
-            parseVector();
-            acceptComma();
-            parseFloat();
-            acceptComma();
-            parseFloat();
-            break;
-        case Keyword::MediaInteraction: case Keyword::MediaAttenuation: case Keyword::AreaIllumination:
-            if (beginsFloat(peekOperator())) parseCondition();
-            break;
-        case Keyword::LooksLike: case Keyword::ProjectedThrough: case Keyword::Photons: skipBlock(token); break;
-        default: reject(token, "a light_source item or '}'");
-        }
-        notRendered(token.location, "light_source " + token.text);
-    }
-    light.position = transform.point(light.position);
-    return light;
-}
 
 SceneObject Parser::parseObject() {
     SceneObject object;
@@ -468,7 +324,7 @@ SceneObject Parser::parseObject() {
             Transform transform;
             while (parseTransformItem(transform)) {}
             expect(TokenKind::RightBrace, "to close the object");
-            copy.position = transform.point(copy.position);
+            transformLight(copy, transform);
             scene_.lights.push_back(copy);
             object.shape = Csg{};
             return object;

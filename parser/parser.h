@@ -66,12 +66,18 @@ public:
 private:
     // ---- Statements (parser.cpp)
     void parseStatement();
-    void parseCamera();
-    LightSource parseLightSource();
+    void parseCamera();  // camera.cpp
+    void parseMeshCamera(MeshCameraSetup& mesh);
+    LightSource parseLightSource();  // lights.cpp
+    void parseLightPhotons(LightPhotons& photons);
     SceneObject parseObject();
     void parseBackground();
     void parseGlobalSettings();
     bool beginsObject(const Token& token) const;
+    // Where POV-Ray reads "an object" (a statement, looks_like, clipped_by), the name of a declared
+    // object will do as well as `object { Name }`; a CSG's children must be written out.
+    bool beginsObjectOrName(const Token& token) const;
+    SceneObject parseObjectOrName();
     // Puts an object in the scene; a union's children go in one by one.
     void addToScene(SceneObject object);
     Shape parseCsg();
@@ -99,6 +105,7 @@ private:
     // ---- Directives (directives.cpp)
     void executeDirective();
     void directiveDeclare(const Token& directive, bool isLocal);
+    void endDeclaration(const Value& value);  // the ';' after a #declare's value
     void directiveIf(const Token& directive, bool negate, bool byDefinition);
     void directiveElse(const Token& directive);
     void directiveSwitch(const Token& directive);

@@ -4,17 +4,58 @@
 
 #include <glm/vec3.hpp>
 
+#include <memory>
+#include <vector>
+
 namespace povtrace {
 
-enum class Projection { Perspective, Orthographic };
+struct SceneObject;
+
+enum class Projection {
+    Perspective,
+    Orthographic,
+    Fisheye,
+    UltraWideAngle,
+    Omnimax,
+    Panoramic,
+    Cylinder,  // cylinderType 1 to 4
+    Spherical,
+    MeshCamera,
+};
+
+// aperture > 0 turns focal blur on.
+struct FocalBlur {
+    double aperture = 0.0;
+    int minSamples = 0;  // blur_samples [MIN,] MAX
+    int maxSamples = 0;
+    glm::dvec3 focalPoint{0.0};
+    double confidence = 0.9;
+    double variance = 1.0 / 128.0;
+};
+
+// mesh_camera { rays_per_pixel distribution [max_distance] MESH... } [smooth].
+struct MeshCameraSetup {
+    int raysPerPixel = 1;
+    int distribution = 0;
+    double maxDistance = 0.0;  // 0: no limit
+    bool smooth = false;
+    std::vector<std::shared_ptr<const SceneObject>> meshes;
+};
 
 struct Camera {
     Projection projection = Projection::Perspective;
+    int cylinderType = 1;
     glm::dvec3 location{0, 0, 0};
     glm::dvec3 direction{0, 0, 1};
     glm::dvec3 up{0, 1, 0};
     glm::dvec3 right{1.33, 0, 0};  // POV-Ray's default, not 4/3
     glm::dvec3 sky{0, 1, 0};
+    // angle as written (degrees); the projections beyond perspective read it at render time.
+    double angle = 0.0;          // 0: not given
+    double verticalAngle = 0.0;  // spherical: 0 means half the horizontal angle
+    FocalBlur blur;
+    MeshCameraSetup mesh;
+    bool hasNormal = false;  // a normal { } perturbing the rays
 };
 
 }  // namespace povtrace

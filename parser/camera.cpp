@@ -1,0 +1,154 @@
+// camera { [CAMERA_TYPE] [CAMERA_ITEMS...] } — POV-Ray 3.7's rule.
+
+#include "parser/lookup.h"
+#include "parser/parser.h"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <optional>
+
+namespace povtrace {
+
+namespace {
+
+// The projection a camera-type keyword names, or nullopt.
+std::optional<Projection> projectionOf(Keyword keyword) {
+    switch (keyword) {
+    case Keyword::Perspective: return Projection::Perspective;
+    case Keyword::Orthographic: return Projection::Orthographic;
+    case Keyword::Fisheye: return Projection::Fisheye;
+    case Keyword::UltraWideAngle: return Projection::UltraWideAngle;
+    case Keyword::Omnimax: return Projection::Omnimax;
+    case Keyword::Panoramic: return Projection::Panoramic;
+    case Keyword::Cylinder: return Projection::Cylinder;
+    case Keyword::Spherical: return Projection::Spherical;
+    case Keyword::MeshCamera: return Projection::MeshCamera;
+    default: return std::nullopt;
+    }
+}
+
+bool isFlat(Projection projection) {
+    return projection == Projection::Perspective || projection == Projection::Orthographic;
+}
+
+}  // namespace
+
+void Parser::parseCamera() {
+    take();
+    expect(TokenKind::LeftBrace, "after 'camera'");
+    Camera& camera = scene_.camera;
+    if (peek().is(TokenKind::Identifier)) {
+        const Token name = take();
+        const Camera* base = declared<Camera>(symbols_.lookup(name.text));
+        if (!base) throw SceneError(name.location, "'" + name.text + "' is not a camera");
+        camera = *base;
+    }
+    // POV-Ray 3.5 and later apply camera items in a fixed order, whatever order the scene writes them in:
+    // right, direction, angle, up, sky, location, then look_at.
+    std::optional<double> angle;
+    std::optional<glm::dvec3> lookAt;
+    Transform transform;
+    for (;;) {
+        if (parseTransformItem(transform)) continue;
+        const Token token = take();
+        if (token.is(TokenKind::RightBrace)) break;
+        const Keyword item = token.kind == TokenKind::Keyword ? token.keyword : Keyword::None;
+        if (const auto projection = projectionOf(item)) {
+            camera.projection = *projection;
+            if (item == Keyword::Cylinder) {
+                const Token where = peek();
+                camera.cylinderType = int(parseFloat());
+                if (camera.cylinderType < 1 || camera.cylinderType > 4)
+                    throw SceneError(where.location, "the cylinder camera's type must be 1, 2, 3 or 4");
+            }
+            if (item == Keyword::MeshCamera) parseMeshCamera(camera.mesh);
+            if (!isFlat(*projection)) notRendered(token.location, "camera " + token.text);
+            continue;
+        }
+        switch (item) {
+        case Keyword::Aperture: camera.blur.aperture = parseFloat(); notRendered(token.location, "focal blur"); break;
+        case Keyword::BlurSamples: {
+            camera.blur.maxSamples = int(parseFloat());
+            acceptComma();
+            if (beginsFloat(peekOperator())) {
+                camera.blur.minSamples = camera.blur.maxSamples;
+                camera.blur.maxSamples = int(parseFloat());
+            }
+            break;
+        }
+        case Keyword::Confidence: camera.blur.confidence = parseFloat(); break;
+        case Keyword::Variance: camera.blur.variance = parseFloat(); break;
+        case Keyword::FocalPoint: camera.blur.focalPoint = parseVector(); break;
+        case Keyword::Bokeh: skipBlock(token); break;
+        case Keyword::Normal: camera.hasNormal = true; skipBlock(token); break;
+        case Keyword::Smooth: camera.mesh.smooth = true; break;
+        case Keyword::Location: camera.location = parseVector(); break;
+        case Keyword::LookAt: lookAt = parseVector(); break;
+        case Keyword::Right: camera.right = parseVector(); break;
+        case Keyword::Up: camera.up = parseVector(); break;
+        case Keyword::Direction: camera.direction = parseVector(); break;
+        case Keyword::Sky: camera.sky = parseVector(); break;
+        case Keyword::Angle: {
+            angle = parseFloat();
+            if (*angle < 0) throw SceneError(token.location, "negative viewing angle");
+            // Only the flat projections need less than 180 degrees; fisheye and the like take more.
+            if (*angle >= 180 && isFlat(camera.projection))
+                throw SceneError(token.location, "viewing angle has to be smaller than 180 degrees");
+            camera.angle = *angle;
+            // angle HORIZONTAL [, VERTICAL]: the spherical camera's second angle.
+            if (camera.projection == Projection::Spherical) {
+                acceptComma();
+                if (beginsFloat(peekOperator())) camera.verticalAngle = parseFloat();
+            }
+            break;
+        }
+        default: reject(token, "a camera item or '}'");
+        }
+    }
+    if (angle && *angle > 0 && isFlat(camera.projection)) {
+        const double directionLength = glm::length(camera.right) / std::tan(*angle * M_PI / 360.0) / 2.0;
+        camera.direction = glm::normalize(camera.direction) * directionLength;
+    }
+    if (lookAt) {
+        const double directionLength = glm::length(camera.direction);
+        const double upLength = glm::length(camera.up);
+        const double rightLength = glm::length(camera.right);
+        const double handedness = glm::dot(glm::cross(camera.up, camera.direction), camera.right);
+        const glm::dvec3 toTarget = *lookAt - camera.location;
+        if (glm::dot(toTarget, toTarget) < 1e-10)
+            throw SceneError(peek().location, "camera location and look_at point must be different");
+        camera.direction = glm::normalize(toTarget);
+        glm::dvec3 right = glm::cross(camera.sky, camera.direction);
+        if (glm::dot(right, right) < 1e-20) {
+            warn(peek().location, "camera look_at direction and sky direction should differ; using the right vector");
+            right = camera.right;
+        }
+        camera.right = glm::normalize(right);
+        camera.up = glm::cross(camera.direction, camera.right);
+        camera.direction *= directionLength;
+        camera.right *= handedness > 0 ? rightLength : -rightLength;
+        camera.up *= upLength;
+    }
+    // Transformations move the finished camera, whatever their place among the items.
+    camera.location = transform.point(camera.location);
+    camera.direction = transform.direction(camera.direction);
+    camera.right = transform.direction(camera.right);
+    camera.up = transform.direction(camera.up);
+}
+
+// mesh_camera { rays_per_pixel distribution_type [max_distance] MESH... }
+void Parser::parseMeshCamera(MeshCameraSetup& mesh) {
+    expect(TokenKind::LeftBrace, "after 'mesh_camera'");
+    mesh.raysPerPixel = int(parseFloat());
+    acceptComma();
+    mesh.distribution = int(parseFloat());
+    acceptComma();
+    if (beginsFloat(peekOperator()) && !beginsObjectOrName(peek())) mesh.maxDistance = parseFloat();
+    mesh.meshes.clear();
+    while (beginsObjectOrName(peek())) mesh.meshes.push_back(std::make_shared<const SceneObject>(parseObjectOrName()));
+    if (mesh.meshes.empty()) unexpected(peek(), "a mesh for the mesh_camera");
+    expect(TokenKind::RightBrace, "to close the mesh_camera");
+}
+
+}  // namespace povtrace
