@@ -93,7 +93,12 @@ void writeImage(const std::filesystem::path& path, const Image& image, const Wri
 
     auto out = OIIO::ImageOutput::create(oiioFormatName(settings.format));
     if (!out) throw std::runtime_error("cannot write " + path.string() + ": " + OIIO::geterror());
-    const auto temporary = path.parent_path() / ("." + path.filename().string() + ".partial" + std::to_string(getpid()));
+    // Built by appending: GCC 12 warns falsely (-Wrestrict) about the same expression written with '+'.
+    std::string hidden = ".";
+    hidden += path.filename().string();
+    hidden += ".partial";
+    hidden += std::to_string(getpid());
+    const auto temporary = path.parent_path() / hidden;
     const std::string tmpName = temporary.string();
     bool ok = out->open(tmpName, spec) && out->write_image(OIIO::TypeDesc::FLOAT, data.data()) && out->close();
     if (!ok) {
