@@ -6,10 +6,12 @@ add_library(povtrace_parser STATIC
   parser.cpp
   lights.cpp
   camera.cpp
+  shapes.cpp
+  object_modifiers.cpp
   directives.cpp
   expressions.cpp
   functions.cpp
   splines.cpp
 )
 target_include_directories(povtrace_parser PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(povtrace_parser PUBLIC povtrace_lexer povtrace_scene)
+target_link_libraries(povtrace_parser PUBLIC povtrace_lexer povtrace_scene povtrace_geometry povtrace_image)

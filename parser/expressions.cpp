@@ -2,6 +2,9 @@
 // (lowest first): ?:, |, &, comparisons, + -, * /, unary ! - +, then .x-style components.
 
 #include "parser/array.h"
+
+#include "geometry/bounds.h"
+#include "geometry/intersect.h"
 #include "parser/builtins.h"
 #include "parser/parser.h"
 #include "scene/noise.h"
@@ -311,6 +314,8 @@ Value Parser::parsePrimary() {
         expect(TokenKind::RightParen, ("to close " + function.text).c_str());
         return Value(result);
     }
+    case Keyword::MinExtent: case Keyword::MaxExtent: case Keyword::Trace: case Keyword::Inside:
+        return parseObjectQuery();
     default: break;
     }
 
@@ -417,8 +422,11 @@ Value Parser::parseVectorLiteral() {
         const Value component = parseExpression();
         if (!component.isFloat()) throw SceneError(where, "a vector's components must be floats");
         components.push_back(component.number());
-        // POV-Ray lets the commas go: <0 20 0> is <0, 20, 0>.
-        if (accept(TokenKind::Comma)) continue;
+        // POV-Ray lets the commas go: <0 20 0> is <0, 20, 0>; and a last comma is harmless: <1, 2, 3,>.
+        if (accept(TokenKind::Comma)) {
+            if (peek().is(TokenKind::RightAngle)) break;
+            continue;
+        }
         if (peek().is(TokenKind::RightAngle) || components.size() >= 5) break;
     }
     --insideVector_;
@@ -515,6 +523,73 @@ std::string Parser::parseString() {
     const Value v = parseExpression();
     if (!v.isString()) throw SceneError(where, "expected a string, found a " + v.kindName());
     return v.string();
+}
+
+namespace {
+
+// Hits closer than this to trace()'s starting point are the surface it starts on.
+constexpr double kTraceMinimumDistance = 1e-6;
+
+// POV-Ray's patch objects have no inside: inside() refuses them, and any CSG holding one.
+bool isPatch(const SceneObject& object) {
+    if (const auto* csg = std::get_if<Csg>(&object.shape))
+        return std::any_of(csg->children.begin(), csg->children.end(), isPatch);
+    if (const auto* mesh = std::get_if<Mesh>(&object.shape)) return !mesh->insideVector;
+    return std::holds_alternative<Triangle>(object.shape) || std::holds_alternative<SmoothTriangle>(object.shape) ||
+           std::holds_alternative<Polygon>(object.shape) || std::holds_alternative<BicubicPatch>(object.shape);
+}
+
+}  // namespace
+
+// min_extent(OBJECT), max_extent(OBJECT), trace(OBJECT, START, DIRECTION [, NORMAL]), inside(OBJECT, POINT):
+// the object is a declared identifier (an element of an array of objects as well), never an inline one.
+Value Parser::parseObjectQuery() {
+    const Token function = take();
+    expect(TokenKind::LeftParen, ("after " + function.text).c_str());
+    const Token name = take();
+    if (!name.is(TokenKind::Identifier)) unexpected(name, "an object identifier");
+    const Value objectValue = parseIdentifierValue(name, false);
+    const SceneObject* object =
+        objectValue.kind() == Value::Kind::Thing ? std::get_if<SceneObject>(&objectValue.thing()->thing) : nullptr;
+    if (!object) throw SceneError(name.location, "Object identifier expected.");
+    Value result;
+    switch (function.keyword) {
+    case Keyword::MinExtent:
+    case Keyword::MaxExtent: {
+        const BoundingBox box = bounds(*object);
+        result = Value(VectorValue::of(function.is(Keyword::MinExtent) ? box.minimum : box.maximum));
+        break;
+    }
+    case Keyword::Inside: {
+        if (isPatch(*object)) throw SceneError(name.location, "Solid object identifier expected.");
+        expect(TokenKind::Comma, "after the object");
+        result = Value(inside(*object, parseVector()) ? 1.0 : 0.0);
+        break;
+    }
+    default: {
+        expect(TokenKind::Comma, "after the object");
+        const glm::dvec3 start = parseVector();
+        expect(TokenKind::Comma, "after the starting point");
+        const glm::dvec3 direction = parseVector();
+        // A miss gives <0,0,0>, and sets the normal to <0,0,0> too.
+        glm::dvec3 point(0.0), normal(0.0);
+        if (const auto hit = nearestHit(*object, Ray{start, direction}, kTraceMinimumDistance, INFINITY)) {
+            point = start + hit->distance * direction;
+            normal = hit->normal;
+        }
+        if (accept(TokenKind::Comma)) {
+            const Token normalName = take();
+            const SymbolSlot slot = normalName.is(TokenKind::Identifier) ? symbols_.find(normalName.text) : nullptr;
+            if (!slot || !slot->defined()) unexpected(normalName, "the name of a declared vector for the normal");
+            slot->value = Value(VectorValue::of(normal));
+        }
+        result = Value(VectorValue::of(point));
+        if (!fullyIntersectable(*object)) notRendered(function.location, "trace() through " + shapeName(object->shape));
+        break;
+    }
+    }
+    expect(TokenKind::RightParen, ("to close " + function.text).c_str());
+    return result;
 }
 
 }  // namespace povtrace

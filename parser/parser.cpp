@@ -198,10 +198,13 @@ SceneObject Parser::parseObjectOrName() {
 }
 
 void Parser::addToScene(SceneObject object) {
-    // A union is its children, each moved by the union's transformation and, where it has none of
-    // its own, wearing the union's texture. Other CSG stays whole: it needs the children's insides.
+    // A union is drawn as its children, each moved by the union's transformation and, where it has
+    // none of its own, wearing the union's texture. Other CSG stays whole: it needs the children's
+    // insides; so does a union that is clipped, inverted or has an interior texture, which would look
+    // different split up. (bounded_by only helps find the object: splitting drops it unseen.)
     auto* csg = std::get_if<Csg>(&object.shape);
-    if (!csg || csg->kind != CsgKind::Union) {
+    const bool keepWhole = !object.clippedBy.empty() || object.inverse || object.hasInteriorTexture;
+    if (!csg || csg->kind != CsgKind::Union || keepWhole) {
         scene_.objects.push_back(std::move(object));
         return;
     }
@@ -334,18 +337,18 @@ SceneObject Parser::parseObject() {
         object = *base;
         break;
     }
-    case Keyword::Sphere: object.shape = parseSphere(); break;
-    case Keyword::Plane: object.shape = parsePlane(); break;
     case Keyword::Union: case Keyword::Merge: case Keyword::Intersection: case Keyword::Difference:
     case Keyword::LightGroup:
         object.shape = parseCsg();
         break;
     default: {
-        // A shape the model does not hold yet: its block is read (directives run) and reported.
-        const Token keyword = take();
-        skipBlock(keyword);
-        object.shape = UnmodelledShape{keyword.text};
-        return object;
+        const SourceLocation where = first.location;
+        const ShapeRule rule = shapeRule(first.keyword);
+        if (!rule) reject(take(), "an object");
+        object.shape = (this->*rule)();
+        if (!std::holds_alternative<Sphere>(object.shape) && !std::holds_alternative<Plane>(object.shape))
+            notRendered(where, shapeName(object.shape));
+        break;
     }
     }
     parseObjectModifiers(object);
@@ -371,32 +374,6 @@ Shape Parser::parseCsg() {
         else break;
     }
     return csg;
-}
-
-Shape Parser::parseSphere() {
-    take();
-    expect(TokenKind::LeftBrace, "after 'sphere'");
-    Sphere sphere;
-    sphere.center = parseVector();
-    acceptComma();
-    sphere.radius = parseFloat();
-    return sphere;
-}
-
-Shape Parser::parsePlane() {
-    take();
-    expect(TokenKind::LeftBrace, "after 'plane'");
-    Plane plane;
-    const Token normalToken = peek();
-    plane.normal = parseVector();
-    const double length = glm::length(plane.normal);
-    if (length == 0) throw SceneError(normalToken.location, "degenerate plane normal");
-    acceptComma();
-    // The plane is dot(p, normal) = distance with the normal as written; dividing both by the normal's
-    // length keeps that equation and leaves a unit normal.
-    plane.distance = parseFloat() / length;
-    plane.normal /= length;
-    return plane;
 }
 
 bool Parser::parseTransformItem(Transform& transform) {
@@ -491,15 +468,10 @@ void Parser::parseObjectModifiers(SceneObject& object) {
         }
         case Keyword::Interior:
         case Keyword::Normal:
-        case Keyword::Material:
-        case Keyword::Photons:
-        case Keyword::Radiosity:
-        case Keyword::ClippedBy:
-        case Keyword::BoundedBy:
-        case Keyword::InteriorTexture: skipBlock(take()); break;
-        case Keyword::Inverse: notRendered(take().location, "inverse"); break;
-        case Keyword::Sturm: take(); break;
-        default: reject(take(), "an object modifier or '}'");
+        case Keyword::Material: skipBlock(take()); break;
+        default:
+            // clipped_by, inverse, sturm, photons and the like (object_modifiers.cpp)
+            if (!parseGeometryModifier(object)) reject(take(), "an object modifier or '}'");
         }
     }
 }
@@ -522,7 +494,18 @@ void Parser::parseTexture(Texture& texture) {
         else if (token.is(Keyword::Finish)) parseFinish(texture.finish);
         else if (token.is(Keyword::Normal)) skipBlock(take());
         else if (accept(TokenKind::RightBrace)) return;
-        else reject(take(), "'pigment', 'normal', 'finish' or '}'");
+        else if (token.is(TokenKind::Keyword) && !beginsStatement(token.keyword)) {
+            // A patterned texture (checker, tiles, a texture_map...): read to its end, not modelled yet.
+            const Token keyword = take();
+            notRendered(keyword.location, "texture " + keyword.text);
+            for (int depth = 1; depth > 0;) {
+                const Token next = take();
+                if (next.is(TokenKind::EndOfFile)) throw SceneError(keyword.location, "texture block never ends");
+                if (next.is(TokenKind::LeftBrace)) ++depth;
+                if (next.is(TokenKind::RightBrace)) --depth;
+            }
+            return;
+        } else reject(take(), "'pigment', 'normal', 'finish' or '}'");
     }
 }
 

@@ -85,9 +85,11 @@ private:
     // inside an expression: `C + rgb 1` is an error, and `rgb` takes the whole expression after it.
     static bool beginsColor(Keyword keyword);
 
-    Shape parseSphere();
-    Shape parsePlane();
     void parseObjectModifiers(SceneObject& object);
+    // clipped_by, bounded_by, inverse, sturm, hierarchy, split_union, cutaway_textures, photons,
+    // radiosity, interior_texture (object_modifiers.cpp); false if the next token is none of them.
+    bool parseGeometryModifier(SceneObject& object);
+    void parseObjectPhotons(ObjectPhotons& photons);
     // translate, rotate, scale, matrix or transform, applied after `transform`; false if the next
     // token is none of them.
     bool parseTransformItem(Transform& transform);
@@ -101,6 +103,50 @@ private:
     void skipBlock(const Token& keyword);
     // Says once per feature that the renderer does not draw it yet.
     void notRendered(SourceLocation where, const std::string& feature);
+
+    // ---- Shapes (shapes.cpp): one rule per shape, from its keyword through the items that come before
+    // the object modifiers.
+    using ShapeRule = Shape (Parser::*)();
+    static ShapeRule shapeRule(Keyword keyword);  // nullptr for CSG, object and non-shapes
+    Token beginShape();  // the keyword and its '{'
+    Shape parseSphere();
+    Shape parsePlane();
+    Shape parseBox();
+    Shape parseCylinder();
+    Shape parseCone();
+    Shape parseDisc();
+    Shape parseTorus();
+    Shape parseTriangle();
+    Shape parseSmoothTriangle();
+    Shape parsePolygon();
+    Shape parsePrism();
+    Shape parseLathe();
+    Shape parseSor();
+    Shape parseSuperellipsoid();
+    Shape parseBlob();
+    BlobComponent parseBlobComponent(bool sphere);
+    Shape parseQuadric();
+    Shape parsePolynomial();       // poly, cubic, quartic
+    Shape parsePolynomialTerms();  // polynomial { N, xyz(i,j,k): c ... }
+    Shape parseBicubicPatch();
+    Shape parseOvus();
+    Shape parseHeightField();
+    std::filesystem::path findImageFile(const std::string& name, const std::string& format, SourceLocation where);
+    std::shared_ptr<const HeightGrid> loadHeightGrid(const std::string& file, const std::string& format,
+                                                     SourceLocation where);
+    Shape parseText();
+    Shape parseMesh();
+    void parseMeshTriangle(MeshData& data, bool smooth);
+    Shape parseMesh2();
+    Shape parseSphereSweep();
+    Shape parseIsosurface();
+    Shape parseParametric();
+    Shape parseJuliaFractal();
+    Container parseContainer();
+    void skipFunctionBlock();  // function { ... }: read, not modelled until user functions exist
+    glm::dvec2 parseUvVector();
+    int parseCount(const char* what);
+    bool parseOptionalSwitch();
 
     // ---- Directives (directives.cpp)
     void executeDirective();
@@ -163,6 +209,7 @@ private:
     // Stores `value` as element `index`, checking that it is of the array's kind.
     void setArrayElement(ArrayValue& array, std::size_t index, Value value, SourceLocation where);
     Value parseArrayDeclaration();
+    Value parseObjectQuery();  // min_extent, max_extent, trace, inside: they need the geometry module
     ColorValue parseColorBody();
     Color parseColor();
     double parseFloat();

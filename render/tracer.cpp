@@ -1,6 +1,6 @@
 #include "render/tracer.h"
 
-#include "render/intersect.h"
+#include "geometry/intersect.h"
 
 #include <glm/geometric.hpp>
 
@@ -33,10 +33,18 @@ Ray primaryRay(const Camera& camera, double x, double y, int width, int height) 
 
 Tracer::Tracer(const Scene& scene) : scene_(scene) {}
 
+namespace {
+// What the renderer draws so far; the parser reports the rest as not rendered.
+bool drawn(const SceneObject& object) {
+    return std::holds_alternative<Sphere>(object.shape) || std::holds_alternative<Plane>(object.shape);
+}
+}  // namespace
+
 bool Tracer::nearestHit(const Ray& ray, Hit& hit) const {
     double nearest = kInfinity;
     for (const SceneObject& object : scene_.objects) {
-        if (auto found = intersect(object.shape, object.transform, ray, kMinHitDistance, nearest)) {
+        if (!drawn(object)) continue;
+        if (auto found = povtrace::nearestHit(object, ray, kMinHitDistance, nearest)) {
             nearest = found->distance;
             hit = {&object, found->distance, found->normal};
         }
@@ -49,7 +57,7 @@ bool Tracer::inShadow(const glm::dvec3& point, const LightSource& light) const {
     const double distance = glm::length(toLight);
     const Ray ray{point, toLight / distance};
     for (const SceneObject& object : scene_.objects) {
-        if (intersect(object.shape, object.transform, ray, kShadowTolerance, distance)) return true;
+        if (drawn(object) && povtrace::nearestHit(object, ray, kShadowTolerance, distance)) return true;
     }
     return false;
 }

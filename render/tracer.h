@@ -2,7 +2,7 @@
 // Follows one ray into the scene and returns the colour it brings back: the nearest surface, shaded by
 // its finish under each light that reaches it, or the background.
 
-#include "render/ray.h"
+#include "geometry/ray.h"
 #include "scene/scene.h"
 
 #include <glm/vec4.hpp>

@@ -13,16 +13,38 @@
 
 namespace povtrace {
 
+// An object's photons { } block.
+struct ObjectPhotons {
+    bool target = false;  // photons are shot at this object
+    double spacingMultiplier = 1.0;
+    bool refraction = false;
+    bool reflection = false;
+    bool collect = true;
+    bool passThrough = false;
+};
+
 struct SceneObject {
     Shape shape;
     Texture texture;
     Transform transform;  // object space to world space
     bool hasTexture = false;  // false: the object takes its parent's texture, or #default's
+    // interior_texture: how the inside of the surface looks (needs the outside texture given too).
+    bool hasInteriorTexture = false;
+    Texture interiorTexture;
+    // clipped_by: only the parts of the surface inside every one of these are kept. bounded_by: the
+    // object lies within these (a hint that may cut it where it does not). Both are in the object's
+    // own space, placed by its transformation like the shape.
+    std::vector<SceneObject> clippedBy;
+    std::vector<SceneObject> boundedBy;
+    bool inverse = false;  // inside and outside swapped
     bool noShadow = false;
     bool noImage = false;
     bool noReflection = false;
     bool doubleIlluminate = false;
     bool hollow = false;
+    bool cutawayTextures = false;  // intersection and difference: the cut faces wear the children's textures
+    ObjectPhotons photons;
+    double radiosityImportance = -1.0;  // radiosity { importance F }; below 0: the global default
 };
 
 struct GlobalSettings {

@@ -1,0 +1,30 @@
+#pragma once
+// Axis-aligned bounding boxes of placed objects, as POV-Ray computes them: the scene sees them through
+// min_extent() and max_extent(), so they follow POV-Ray's own rules rather than being the tightest box.
+//   - each primitive has a box in a canonical space of its own (a cylinder's: the unit cylinder along
+//     z), carried to world space through its transformation: the box around the 8 moved corners;
+//   - a sphere moved only by rotations, uniform scales and translations keeps a tight box;
+//   - unbounded shapes (plane, poly, ...) have POV-Ray's "infinite" box, +-1e10;
+//   - union and merge take the box around their children's, intersection the overlap of its
+//     children's (a plane along an axis cuts it), difference the first child's;
+//   - clipped_by, bounded_by and inverse leave the box as the shape's.
+// POV-Ray stores a box as a single-precision corner and size; bounds() rounds the same way.
+
+#include "scene/scene.h"
+
+#include <glm/vec3.hpp>
+
+namespace povtrace {
+
+struct BoundingBox {
+    glm::dvec3 minimum{0.0};
+    glm::dvec3 maximum{0.0};
+};
+
+// POV-Ray's box for what it cannot bound.
+constexpr double kUnboundedExtent = 1e10;
+
+// The object's box in the space its transformation maps into.
+BoundingBox bounds(const SceneObject& object);
+
+}  // namespace povtrace

@@ -1,0 +1,110 @@
+#include "geometry/intersect.h"
+
+#include "geometry/shape_hits.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+
+namespace povtrace {
+
+namespace {
+
+// Whether the point on child `skip`'s surface lies where the CSG keeps surface: inside every other
+// child for an intersection, outside every other child for a merge. For a difference the children
+// after the first count inverted.
+bool csgKeeps(const Csg& csg, std::size_t skip, const glm::dvec3& p) {
+    for (std::size_t j = 0; j < csg.children.size(); ++j) {
+        if (j == skip) continue;
+        const bool in = inside(csg.children[j], p);
+        switch (csg.kind) {
+        case CsgKind::Union: return true;
+        case CsgKind::Merge: if (in) return false; break;
+        case CsgKind::Intersection: if (!in) return false; break;
+        case CsgKind::Difference: if (j == 0 ? !in : in) return false; break;
+        }
+    }
+    return true;
+}
+
+// The hits in the object's own space, normals there too.
+void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, std::vector<SurfaceHit>& hits) {
+    const auto* csg = std::get_if<Csg>(&object.shape);
+    if (!csg) {
+        std::vector<LocalHit> found;
+        shapeHits(object.shape, ray, lo, hi, found);
+        for (const LocalHit& hit : found) hits.push_back({hit.distance, hit.normal, &object});
+        return;
+    }
+    for (std::size_t i = 0; i < csg->children.size(); ++i) {
+        std::vector<SurfaceHit> childHits;
+        allHits(csg->children[i], ray, lo, hi, childHits);
+        for (SurfaceHit& hit : childHits) {
+            if (!csgKeeps(*csg, i, ray.at(hit.distance))) continue;
+            // The subtracted children's surfaces face into them.
+            if (csg->kind == CsgKind::Difference && i > 0) hit.normal = -hit.normal;
+            hits.push_back(hit);
+        }
+    }
+}
+
+}  // namespace
+
+void allHits(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance,
+             std::vector<SurfaceHit>& hits) {
+    const Ray local{object.transform.inversePoint(ray.origin), object.transform.inverseDirection(ray.direction)};
+    std::vector<SurfaceHit> found;
+    localHits(object, local, minDistance, maxDistance, found);
+    for (SurfaceHit& hit : found) {
+        if (!object.clippedBy.empty()) {
+            const glm::dvec3 p = local.at(hit.distance);
+            const bool kept = std::all_of(object.clippedBy.begin(), object.clippedBy.end(),
+                                          [&](const SceneObject& clip) { return inside(clip, p); });
+            if (!kept) continue;
+        }
+        // Left alone where nothing moves it, so that it keeps the signs of its zeros, as POV-Ray's does.
+        glm::dvec3 normal = object.transform.isIdentity() ? hit.normal : object.transform.normal(hit.normal);
+        const double length = glm::length(normal);
+        if (length > 0) normal /= length;
+        if (object.inverse) normal = -normal;
+        hits.push_back({hit.distance, normal, hit.object});
+    }
+}
+
+std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance) {
+    std::vector<SurfaceHit> hits;
+    allHits(object, ray, minDistance, maxDistance, hits);
+    if (hits.empty()) return std::nullopt;
+    return *std::min_element(hits.begin(), hits.end(),
+                             [](const SurfaceHit& a, const SurfaceHit& b) { return a.distance < b.distance; });
+}
+
+bool inside(const SceneObject& object, const glm::dvec3& point) {
+    const glm::dvec3 p = object.transform.inversePoint(point);
+    bool in = false;
+    if (const auto* csg = std::get_if<Csg>(&object.shape)) {
+        const auto& c = csg->children;
+        auto childInside = [&](const SceneObject& child) { return inside(child, p); };
+        switch (csg->kind) {
+        case CsgKind::Union:
+        case CsgKind::Merge: in = std::any_of(c.begin(), c.end(), childInside); break;
+        case CsgKind::Intersection: in = std::all_of(c.begin(), c.end(), childInside); break;
+        case CsgKind::Difference:
+            in = !c.empty() && inside(c[0], p) && std::none_of(c.begin() + 1, c.end(), childInside);
+            break;
+        }
+    } else {
+        in = shapeInside(object.shape, p);
+    }
+    for (const SceneObject& clip : object.clippedBy) in = in && inside(clip, p);
+    return in != object.inverse;
+}
+
+bool fullyIntersectable(const SceneObject& object) {
+    const auto* csg = std::get_if<Csg>(&object.shape);
+    const bool self = csg ? std::all_of(csg->children.begin(), csg->children.end(), fullyIntersectable)
+                          : hasSurface(object.shape);
+    return self && std::all_of(object.clippedBy.begin(), object.clippedBy.end(), fullyIntersectable);
+}
+
+}  // namespace povtrace

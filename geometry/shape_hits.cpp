@@ -1,0 +1,339 @@
+#include "geometry/shape_hits.h"
+
+#include "geometry/roots.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace povtrace {
+
+namespace {
+
+// POV-Ray's EPSILON: below it a direction component or determinant counts as zero.
+constexpr double kEpsilon = 1e-10;
+
+using Hits = std::vector<LocalHit>;
+
+void add(Hits& hits, double t, const glm::dvec3& normal, double minDistance, double maxDistance) {
+    if (t > minDistance && t < maxDistance) hits.push_back({t, normal});
+}
+
+// a t^2 + b t + c = 0, both roots (possibly equal) when real.
+int solveQuadratic(double a, double b, double c, double roots[2]) {
+    if (std::abs(a) < kEpsilon * kEpsilon) {
+        if (std::abs(b) < kEpsilon * kEpsilon) return 0;
+        roots[0] = -c / b;
+        return 1;
+    }
+    const double discriminant = b * b - 4 * a * c;
+    if (discriminant < 0) return 0;
+    // The numerically stable pair: no cancellation between b and the square root.
+    const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
+    roots[0] = q / a;
+    roots[1] = q != 0 ? c / q : roots[0];
+    if (roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+    return 2;
+}
+
+// ---- Sphere, plane, box
+
+void sphereHits(const Sphere& s, const Ray& ray, double lo, double hi, Hits& hits) {
+    const glm::dvec3 oc = ray.origin - s.center;
+    double t[2];
+    const int n = solveQuadratic(glm::dot(ray.direction, ray.direction), 2 * glm::dot(oc, ray.direction),
+                                 glm::dot(oc, oc) - s.radius * s.radius, t);
+    for (int i = 0; i < n; ++i) add(hits, t[i], (ray.at(t[i]) - s.center) / s.radius, lo, hi);
+}
+
+void planeHits(const Plane& p, const Ray& ray, double lo, double hi, Hits& hits) {
+    const double slope = glm::dot(p.normal, ray.direction);
+    if (std::abs(slope) < kEpsilon) return;
+    add(hits, (p.distance - glm::dot(p.normal, ray.origin)) / slope, p.normal, lo, hi);
+}
+
+void boxHits(const Box& box, const Ray& ray, double lo, double hi, Hits& hits) {
+    // Slabs: the ray is inside the box between the last entry and the first exit.
+    double tNear = -INFINITY, tFar = INFINITY;
+    int nearAxis = -1, farAxis = -1;
+    double nearSign = 0, farSign = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const double d = ray.direction[axis], o = ray.origin[axis];
+        if (std::abs(d) < kEpsilon) {
+            if (o < box.minimum[axis] || o > box.maximum[axis]) return;
+            continue;
+        }
+        double t1 = (box.minimum[axis] - o) / d, t2 = (box.maximum[axis] - o) / d;
+        double s1 = -1, s2 = 1;  // the outward normal's sign on the face each t reaches
+        if (t1 > t2) std::swap(t1, t2), std::swap(s1, s2);
+        if (t1 > tNear) tNear = t1, nearAxis = axis, nearSign = s1;
+        if (t2 < tFar) tFar = t2, farAxis = axis, farSign = s2;
+    }
+    if (tNear > tFar || nearAxis < 0 || farAxis < 0) return;
+    glm::dvec3 n1(0.0), n2(0.0);
+    n1[nearAxis] = nearSign;
+    n2[farAxis] = farSign;
+    add(hits, tNear, n1, lo, hi);
+    add(hits, tFar, n2, lo, hi);
+}
+
+// ---- Cylinder and cone: a surface of radius varying linearly along the axis, with flat caps.
+
+struct Frustum {
+    glm::dvec3 base, axis;  // axis: unit
+    double length, baseRadius, capRadius;
+    bool open;
+};
+
+Frustum frustumOf(const glm::dvec3& base, const glm::dvec3& cap, double baseRadius, double capRadius, bool open) {
+    const glm::dvec3 a = cap - base;
+    const double length = glm::length(a);
+    return {base, a / length, length, baseRadius, capRadius, open};
+}
+
+void frustumHits(const Frustum& f, const Ray& ray, double lo, double hi, Hits& hits) {
+    // A point p at height h = dot(p - base, axis) is on the side when its distance from the axis is
+    // r(h) = baseRadius + k h.
+    const double k = (f.capRadius - f.baseRadius) / f.length;
+    const glm::dvec3 o = ray.origin - f.base;
+    const double oh = glm::dot(o, f.axis), dh = glm::dot(ray.direction, f.axis);
+    const glm::dvec3 oPerp = o - oh * f.axis, dPerp = ray.direction - dh * f.axis;
+    const double r0 = f.baseRadius + k * oh, dr = k * dh;  // r along the ray: r0 + dr t
+    double t[2];
+    const int n = solveQuadratic(glm::dot(dPerp, dPerp) - dr * dr, 2 * (glm::dot(oPerp, dPerp) - r0 * dr),
+                                 glm::dot(oPerp, oPerp) - r0 * r0, t);
+    for (int i = 0; i < n; ++i) {
+        const double h = oh + t[i] * dh;
+        if (h < 0 || h > f.length || r0 + dr * t[i] < 0) continue;
+        const glm::dvec3 radial = oPerp + t[i] * dPerp;
+        const double r = glm::length(radial);
+        if (r == 0) continue;
+        // The side's outward normal leans against the growth of the radius.
+        add(hits, t[i], radial / r - k * f.axis, lo, hi);
+    }
+    if (f.open || std::abs(dh) < kEpsilon) return;
+    for (int end = 0; end < 2; ++end) {
+        const double h = end == 0 ? 0.0 : f.length;
+        const double radius = end == 0 ? f.baseRadius : f.capRadius;
+        const double tc = (h - oh) / dh;
+        const glm::dvec3 radial = oPerp + tc * dPerp;
+        if (glm::dot(radial, radial) <= radius * radius) add(hits, tc, end == 0 ? -f.axis : f.axis, lo, hi);
+    }
+}
+
+bool frustumInside(const Frustum& f, const glm::dvec3& p) {
+    const glm::dvec3 o = p - f.base;
+    const double h = glm::dot(o, f.axis);
+    if (h <= 0 || h >= f.length) return false;
+    const double r = f.baseRadius + (f.capRadius - f.baseRadius) * h / f.length;
+    const glm::dvec3 radial = o - h * f.axis;
+    return glm::dot(radial, radial) < r * r;
+}
+
+// ---- Disc, torus
+
+void discHits(const Disc& d, const Ray& ray, double lo, double hi, Hits& hits) {
+    const double slope = glm::dot(d.normal, ray.direction);
+    if (std::abs(slope) < kEpsilon) return;
+    const double t = glm::dot(d.center - ray.origin, d.normal) / slope;
+    const glm::dvec3 r = ray.at(t) - d.center;
+    const double r2 = glm::dot(r, r);
+    if (r2 <= d.radius * d.radius && r2 >= d.holeRadius * d.holeRadius) add(hits, t, d.normal, lo, hi);
+}
+
+void torusHits(const Torus& torus, const Ray& ray, double lo, double hi, Hits& hits) {
+    // (|p|^2 + R^2 - r^2)^2 = 4 R^2 (x^2 + z^2), a quartic in t.
+    const double R2 = torus.majorRadius * torus.majorRadius, r2 = torus.minorRadius * torus.minorRadius;
+    const glm::dvec3 o = ray.origin, d = ray.direction;
+    const double dd = glm::dot(d, d), od = glm::dot(o, d), oo = glm::dot(o, o);
+    const double k = oo + R2 - r2;
+    const double dxz = d.x * d.x + d.z * d.z, odxz = o.x * d.x + o.z * d.z, oxz = o.x * o.x + o.z * o.z;
+    const std::vector<double> c{k * k - 4 * R2 * oxz, 4 * k * od - 8 * R2 * odxz, 2 * dd * k + 4 * od * od - 4 * R2 * dxz,
+                                4 * dd * od, dd * dd};
+    // The roots lie within the torus's bounding sphere along the ray.
+    const double reach = torus.majorRadius + torus.minorRadius;
+    double span[2];
+    if (solveQuadratic(dd, 2 * od, oo - reach * reach * 1.0001, span) < 2) return;
+    const double from = std::max(lo, span[0]), to = std::min(hi, span[1]);
+    if (from >= to) return;
+    for (double t : polynomialRoots(c, from, to)) {
+        const glm::dvec3 p = ray.at(t);
+        const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+        if (rho == 0) continue;
+        const glm::dvec3 center(p.x * torus.majorRadius / rho, 0, p.z * torus.majorRadius / rho);
+        add(hits, t, p - center, lo, hi);
+    }
+}
+
+bool torusInside(const Torus& torus, const glm::dvec3& p) {
+    const double rho = std::sqrt(p.x * p.x + p.z * p.z) - torus.majorRadius;
+    return rho * rho + p.y * p.y < torus.minorRadius * torus.minorRadius;
+}
+
+// ---- Triangles, polygons, meshes
+
+// POV-Ray's triangle normal: (C - A) x (B - A).
+glm::dvec3 triangleNormal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    return glm::cross(c - a, b - a);
+}
+
+// Möller-Trumbore: the hit's distance and barycentric (u, v) of corners b and c.
+bool triangleHit(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const Ray& ray, double& t,
+                 double& u, double& v) {
+    const glm::dvec3 e1 = b - a, e2 = c - a;
+    const glm::dvec3 p = glm::cross(ray.direction, e2);
+    const double det = glm::dot(e1, p);
+    if (std::abs(det) < kEpsilon * glm::length(ray.direction) * glm::length(e1) * glm::length(e2)) return false;
+    const glm::dvec3 s = ray.origin - a;
+    u = glm::dot(s, p) / det;
+    if (u < 0 || u > 1) return false;
+    const glm::dvec3 q = glm::cross(s, e1);
+    v = glm::dot(ray.direction, q) / det;
+    if (v < 0 || u + v > 1) return false;
+    t = glm::dot(e2, q) / det;
+    return true;
+}
+
+void triangleHits(const Triangle& tri, const Ray& ray, double lo, double hi, Hits& hits) {
+    const auto& c = tri.corners;
+    double t, u, v;
+    if (triangleHit(c[0], c[1], c[2], ray, t, u, v)) add(hits, t, triangleNormal(c[0], c[1], c[2]), lo, hi);
+}
+
+void smoothTriangleHits(const SmoothTriangle& tri, const Ray& ray, double lo, double hi, Hits& hits) {
+    const auto& c = tri.corners;
+    const auto& n = tri.normals;
+    double t, u, v;
+    if (!triangleHit(c[0], c[1], c[2], ray, t, u, v)) return;
+    glm::dvec3 normal = (1 - u - v) * n[0] + u * n[1] + v * n[2];
+    if (glm::dot(normal, normal) == 0) normal = triangleNormal(c[0], c[1], c[2]);
+    add(hits, t, normal, lo, hi);
+}
+
+void polygonHits(const Polygon& polygon, const Ray& ray, double lo, double hi, Hits& hits) {
+    const auto& pts = polygon.points;
+    // The plane through the points: Newell's normal is robust for any simple outline.
+    glm::dvec3 normal(0.0);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) normal += glm::cross(pts[i], pts[i + 1]);
+    if (glm::dot(normal, normal) == 0) return;
+    normal = glm::normalize(normal);
+    const double slope = glm::dot(normal, ray.direction);
+    if (std::abs(slope) < kEpsilon) return;
+    const double t = glm::dot(pts[0] - ray.origin, normal) / slope;
+    const glm::dvec3 p = ray.at(t);
+    // Even-odd rule in the plane's dominant projection: loops inside loops are holes.
+    int drop = 0;
+    for (int axis = 1; axis < 3; ++axis)
+        if (std::abs(normal[axis]) > std::abs(normal[drop])) drop = axis;
+    const int i0 = drop == 0 ? 1 : 0, i1 = drop == 2 ? 1 : 2;
+    bool inside = false;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        const glm::dvec3 &a = pts[i], &b = pts[i + 1];
+        if ((a[i1] > p[i1]) != (b[i1] > p[i1])) {
+            const double x = a[i0] + (p[i1] - a[i1]) * (b[i0] - a[i0]) / (b[i1] - a[i1]);
+            if (x > p[i0]) inside = !inside;
+        }
+    }
+    if (inside) add(hits, t, normal, lo, hi);
+}
+
+void meshHits(const Mesh& mesh, const Ray& ray, double lo, double hi, Hits& hits) {
+    const MeshData& data = *mesh.data;
+    for (const MeshTriangle& tri : data.triangles) {
+        const glm::dvec3 &a = data.vertices[tri.vertices[0]], &b = data.vertices[tri.vertices[1]],
+                         &c = data.vertices[tri.vertices[2]];
+        double t, u, v;
+        if (!triangleHit(a, b, c, ray, t, u, v)) continue;
+        glm::dvec3 normal = triangleNormal(a, b, c);
+        if (tri.smooth()) {
+            const glm::dvec3 smooth = (1 - u - v) * data.normals[tri.normals[0]] + u * data.normals[tri.normals[1]] +
+                                      v * data.normals[tri.normals[2]];
+            if (glm::dot(smooth, smooth) > 0) normal = smooth;
+        }
+        add(hits, t, normal, lo, hi);
+    }
+}
+
+bool meshInside(const Mesh& mesh, const glm::dvec3& p) {
+    if (!mesh.insideVector) return false;
+    // A ray from the point along inside_vector crosses a closed surface an odd number of times.
+    Hits crossings;
+    meshHits(mesh, Ray{p, *mesh.insideVector}, 0.0, INFINITY, crossings);
+    return crossings.size() % 2 == 1;
+}
+
+// ---- Quadric
+
+double quadricValue(const Quadric& q, const glm::dvec3& p) {
+    return q.squares.x * p.x * p.x + q.squares.y * p.y * p.y + q.squares.z * p.z * p.z + q.mixed.x * p.x * p.y +
+           q.mixed.y * p.x * p.z + q.mixed.z * p.y * p.z + glm::dot(q.linear, p) + q.constant;
+}
+
+glm::dvec3 quadricGradient(const Quadric& q, const glm::dvec3& p) {
+    return {2 * q.squares.x * p.x + q.mixed.x * p.y + q.mixed.y * p.z + q.linear.x,
+            2 * q.squares.y * p.y + q.mixed.x * p.x + q.mixed.z * p.z + q.linear.y,
+            2 * q.squares.z * p.z + q.mixed.y * p.x + q.mixed.z * p.y + q.linear.z};
+}
+
+void quadricHits(const Quadric& q, const Ray& ray, double lo, double hi, Hits& hits) {
+    const glm::dvec3 o = ray.origin, d = ray.direction;
+    const double a = q.squares.x * d.x * d.x + q.squares.y * d.y * d.y + q.squares.z * d.z * d.z +
+                     q.mixed.x * d.x * d.y + q.mixed.y * d.x * d.z + q.mixed.z * d.y * d.z;
+    const double b = glm::dot(quadricGradient(q, o), d);
+    const double c = quadricValue(q, o);
+    double t[2];
+    const int n = solveQuadratic(a, b, c, t);
+    for (int i = 0; i < n; ++i) add(hits, t[i], quadricGradient(q, ray.at(t[i])), lo, hi);
+}
+
+}  // namespace
+
+bool hasSurface(const Shape& shape) {
+    return std::holds_alternative<Sphere>(shape) || std::holds_alternative<Plane>(shape) ||
+           std::holds_alternative<Box>(shape) || std::holds_alternative<Cylinder>(shape) ||
+           std::holds_alternative<Cone>(shape) || std::holds_alternative<Disc>(shape) ||
+           std::holds_alternative<Torus>(shape) || std::holds_alternative<Triangle>(shape) ||
+           std::holds_alternative<SmoothTriangle>(shape) || std::holds_alternative<Polygon>(shape) ||
+           std::holds_alternative<Quadric>(shape) || std::holds_alternative<Mesh>(shape);
+}
+
+void shapeHits(const Shape& shape, const Ray& ray, double lo, double hi, std::vector<LocalHit>& hits) {
+    if (const auto* s = std::get_if<Sphere>(&shape)) return sphereHits(*s, ray, lo, hi, hits);
+    if (const auto* s = std::get_if<Plane>(&shape)) return planeHits(*s, ray, lo, hi, hits);
+    if (const auto* s = std::get_if<Box>(&shape)) return boxHits(*s, ray, lo, hi, hits);
+    if (const auto* s = std::get_if<Cylinder>(&shape))
+        return frustumHits(frustumOf(s->base, s->cap, s->radius, s->radius, s->open), ray, lo, hi, hits);
+    if (const auto* s = std::get_if<Cone>(&shape))
+        return frustumHits(frustumOf(s->base, s->cap, s->baseRadius, s->capRadius, s->open), ray, lo, hi, hits);
+    if (const auto* s = std::get_if<Disc>(&shape)) return discHits(*s, ray, lo, hi, hits);
+    if (const auto* s = std::get_if<Torus>(&shape)) return torusHits(*s, ray, lo, hi, hits);
+    if (const auto* s = std::get_if<Triangle>(&shape)) return triangleHits(*s, ray, lo, hi, hits);
+    if (const auto* s = std::get_if<SmoothTriangle>(&shape)) return smoothTriangleHits(*s, ray, lo, hi, hits);
+    if (const auto* s = std::get_if<Polygon>(&shape)) return polygonHits(*s, ray, lo, hi, hits);
+    if (const auto* s = std::get_if<Quadric>(&shape)) return quadricHits(*s, ray, lo, hi, hits);
+    if (const auto* s = std::get_if<Mesh>(&shape)) return meshHits(*s, ray, lo, hi, hits);
+}
+
+bool shapeInside(const Shape& shape, const glm::dvec3& p) {
+    if (const auto* s = std::get_if<Sphere>(&shape)) {
+        const glm::dvec3 d = p - s->center;
+        return glm::dot(d, d) < s->radius * s->radius;
+    }
+    // POV-Ray counts the plane itself as inside, within its EPSILON.
+    if (const auto* s = std::get_if<Plane>(&shape)) return glm::dot(s->normal, p) - s->distance < kEpsilon;
+    if (const auto* s = std::get_if<Box>(&shape))
+        return glm::all(glm::greaterThanEqual(p, s->minimum)) && glm::all(glm::lessThanEqual(p, s->maximum));
+    if (const auto* s = std::get_if<Cylinder>(&shape))
+        return frustumInside(frustumOf(s->base, s->cap, s->radius, s->radius, s->open), p);
+    if (const auto* s = std::get_if<Cone>(&shape))
+        return frustumInside(frustumOf(s->base, s->cap, s->baseRadius, s->capRadius, s->open), p);
+    // A disc's inside is the half-space behind it, whatever its radius, as POV-Ray has it.
+    if (const auto* s = std::get_if<Disc>(&shape)) return glm::dot(p - s->center, s->normal) < 0;
+    if (const auto* s = std::get_if<Torus>(&shape)) return torusInside(*s, p);
+    if (const auto* s = std::get_if<Quadric>(&shape)) return quadricValue(*s, p) < 0;
+    if (const auto* s = std::get_if<Mesh>(&shape)) return meshInside(*s, p);
+    return false;
+}
+
+}  // namespace povtrace

@@ -1,0 +1,29 @@
+#pragma once
+// Each primitive in its own space: every crossing of a ray with its surface, and whether a point is
+// inside it. CSG, transformations and clipping are intersect.h's business.
+
+#include "geometry/ray.h"
+#include "scene/shape.h"
+
+#include <glm/vec3.hpp>
+
+#include <vector>
+
+namespace povtrace {
+
+struct LocalHit {
+    double distance = 0.0;   // along the ray, in units of its direction
+    glm::dvec3 normal{0.0};  // outward, in the shape's space, not necessarily unit length
+};
+
+// Whether the geometry module knows this primitive's surface (the others give no hits yet).
+bool hasSurface(const Shape& shape);
+
+// Every hit with distance in (minDistance, maxDistance), in no particular order. Not for Csg.
+void shapeHits(const Shape& shape, const Ray& ray, double minDistance, double maxDistance, std::vector<LocalHit>& hits);
+
+// Whether `point` is inside the primitive. Surfaces without an inside (triangles, discs, polygons,
+// meshes without inside_vector) have none, as in POV-Ray. Not for Csg.
+bool shapeInside(const Shape& shape, const glm::dvec3& point);
+
+}  // namespace povtrace

@@ -1,0 +1,138 @@
+// The object modifiers that concern the object's geometry and how it takes part in the picture:
+// clipped_by, bounded_by, inverse, sturm, hierarchy, split_union, cutaway_textures, photons { },
+// radiosity { } and interior_texture. parseObjectModifiers() hands them here; textures, interiors and
+// transformations it reads itself.
+
+#include "parser/parser.h"
+
+namespace povtrace {
+
+namespace {
+
+bool setSturm(Shape& shape) {
+    if (auto* s = std::get_if<Torus>(&shape)) return s->sturm = true;
+    if (auto* s = std::get_if<Blob>(&shape)) return s->sturm = true;
+    if (auto* s = std::get_if<Lathe>(&shape)) return s->sturm = true;
+    if (auto* s = std::get_if<Prism>(&shape)) return s->sturm = true;
+    if (auto* s = std::get_if<Sor>(&shape)) return s->sturm = true;
+    if (auto* s = std::get_if<Polynomial>(&shape)) return s->sturm = true;
+    return false;
+}
+
+bool setHierarchy(Shape& shape, bool on) {
+    if (auto* s = std::get_if<Blob>(&shape)) return s->hierarchy = on, true;
+    if (auto* s = std::get_if<Mesh>(&shape)) return s->hierarchy = on, true;
+    if (auto* s = std::get_if<HeightField>(&shape)) return s->hierarchy = on, true;
+    return false;
+}
+
+}  // namespace
+
+bool Parser::parseGeometryModifier(SceneObject& object) {
+    const Token& next = peek();
+    if (!next.is(TokenKind::Keyword)) return false;
+    const Keyword keyword = next.keyword;
+    switch (keyword) {
+    case Keyword::ClippedBy:
+    case Keyword::BoundedBy: {
+        const Token token = take();
+        const bool clip = keyword == Keyword::ClippedBy;
+        std::vector<SceneObject>& list = clip ? object.clippedBy : object.boundedBy;
+        expect(TokenKind::LeftBrace, ("after '" + token.text + "'").c_str());
+        // clipped_by { bounded_by } clips by the bounds given so far, and the other way round.
+        if (accept(clip ? Keyword::BoundedBy : Keyword::ClippedBy)) {
+            list = clip ? object.boundedBy : object.clippedBy;
+        } else {
+            if (!beginsObject(peek())) unexpected(peek(), "an object");
+            std::vector<SceneObject> objects;
+            while (beginsObject(peek())) objects.push_back(parseObject());
+            // The object's own transformations so far do not move them; later ones will.
+            const Transform undo = object.transform.inverted();
+            for (SceneObject& child : objects) child.transform = child.transform.then(undo);
+            list.insert(list.end(), objects.begin(), objects.end());
+        }
+        expect(TokenKind::RightBrace, ("to close " + token.text).c_str());
+        if (clip) notRendered(token.location, "clipped_by");
+        return true;
+    }
+    case Keyword::Inverse: {
+        // Like POV-Ray, each `inverse` turns the object inside out again.
+        object.inverse = !object.inverse;
+        notRendered(take().location, "inverse");
+        return true;
+    }
+    case Keyword::Sturm: {
+        const Token token = take();
+        if (!setSturm(object.shape)) throw SceneError(token.location, "Keyword 'sturm' cannot be used with this object.");
+        return true;
+    }
+    case Keyword::Hierarchy: {
+        const Token token = take();
+        const bool on = parseOptionalSwitch();
+        if (!setHierarchy(object.shape, on))
+            throw SceneError(token.location, "Keyword 'hierarchy' cannot be used with this object.");
+        return true;
+    }
+    case Keyword::SplitUnion: {
+        const Token token = take();
+        const bool on = parseOptionalSwitch();
+        auto* csg = std::get_if<Csg>(&object.shape);
+        if (!csg || (csg->kind != CsgKind::Union && csg->kind != CsgKind::Merge))
+            throw SceneError(token.location, "split_union found in non-union object.");
+        csg->splitUnion = on;
+        return true;
+    }
+    case Keyword::CutawayTextures: {
+        const Token token = take();
+        const auto* csg = std::get_if<Csg>(&object.shape);
+        if (!csg || (csg->kind != CsgKind::Intersection && csg->kind != CsgKind::Difference))
+            throw SceneError(token.location, "cutaway_textures can only be used with intersection and difference.");
+        object.cutawayTextures = true;
+        notRendered(token.location, "cutaway_textures");
+        return true;
+    }
+    case Keyword::Photons: parseObjectPhotons(object.photons); return true;
+    case Keyword::Radiosity: {
+        const Token token = take();
+        expect(TokenKind::LeftBrace, "after 'radiosity'");
+        while (accept(Keyword::Importance)) object.radiosityImportance = parseFloat();
+        expect(TokenKind::RightBrace, "to close the radiosity block");
+        notRendered(token.location, "object radiosity");
+        return true;
+    }
+    case Keyword::InteriorTexture: {
+        const Token token = peek();
+        if (!object.hasTexture) throw SceneError(token.location, "Interior texture requires an exterior texture.");
+        object.interiorTexture = defaultTexture_;
+        parseTexture(object.interiorTexture);
+        object.hasInteriorTexture = true;
+        notRendered(token.location, "interior_texture");
+        return true;
+    }
+    default: return false;
+    }
+}
+
+// photons { [target [SPACING]] [refraction B] [reflection B] [collect B] [pass_through [B]] }
+void Parser::parseObjectPhotons(ObjectPhotons& photons) {
+    const Token keyword = take();
+    expect(TokenKind::LeftBrace, "after 'photons'");
+    for (;;) {
+        if (accept(Keyword::Target)) {
+            photons.target = true;
+            if (beginsFloat(peekOperator())) photons.spacingMultiplier = parseFloat();
+        } else if (accept(Keyword::Refraction)) photons.refraction = parseCondition();
+        else if (accept(Keyword::Reflection)) photons.reflection = parseCondition();
+        else if (accept(Keyword::Collect)) photons.collect = parseCondition();
+        else if (accept(Keyword::PassThrough)) photons.passThrough = parseOptionalSwitch();
+        else if (accept(TokenKind::RightBrace)) break;
+        else reject(take(), "a photons item or '}'");
+    }
+    if (photons.passThrough && photons.refraction && photons.target) {
+        warn(keyword.location, "Cannot use pass_through with refraction & target. Turning off refraction.");
+        photons.refraction = false;
+    }
+    notRendered(keyword.location, "photons");
+}
+
+}  // namespace povtrace

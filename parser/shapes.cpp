@@ -1,0 +1,977 @@
+// The shape rules of the grammar: one member function per shape, each reading from the shape's keyword
+// through its own items (the ones POV-Ray takes only before the object modifiers, such as `open`).
+// parseObject() then reads the modifiers and the closing '}'.
+//
+// Parse-time checks follow POV-Ray 3.7 and say what it says, so that a scene fails or warns where it
+// does there ("Degenerate cone/cylinder.", "Linear prism not closed. Closing it.", ...).
+
+#include "parser/parser.h"
+
+#include "image/image_io.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace povtrace {
+
+namespace {
+
+// POV-Ray's EPSILON, below which it calls a length zero.
+constexpr double kEpsilon = 1e-10;
+
+bool degenerateTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    const glm::dvec3 normal = glm::cross(b - a, c - a);
+    return std::abs(normal.x) < kEpsilon && std::abs(normal.y) < kEpsilon && std::abs(normal.z) < kEpsilon;
+}
+
+// The characters of a scene string. Scenes write UTF-8 (POV-Ray 3.7's default charset); a byte that
+// does not start a valid sequence stands for itself.
+std::u32string decodeUtf8(const std::string& text) {
+    std::u32string result;
+    for (std::size_t i = 0; i < text.size();) {
+        const unsigned char lead = static_cast<unsigned char>(text[i]);
+        const int length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
+        bool valid = length > 0 && i + length <= text.size();
+        char32_t code = length == 1 ? lead : length == 2 ? lead & 0x1F : length == 3 ? lead & 0x0F : lead & 0x07;
+        for (int k = 1; valid && k < length; ++k) {
+            const unsigned char next = static_cast<unsigned char>(text[i + k]);
+            valid = (next >> 6) == 0x2;
+            code = (code << 6) | (next & 0x3F);
+        }
+        if (!valid) {
+            result.push_back(lead);
+            ++i;
+            continue;
+        }
+        result.push_back(code);
+        i += length;
+    }
+    return result;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------------
+// Shared pieces
+
+Parser::ShapeRule Parser::shapeRule(Keyword keyword) {
+    static const std::map<Keyword, ShapeRule> rules = {
+        {Keyword::BicubicPatch, &Parser::parseBicubicPatch}, {Keyword::Blob, &Parser::parseBlob},
+        {Keyword::Box, &Parser::parseBox}, {Keyword::Cone, &Parser::parseCone},
+        {Keyword::Cubic, &Parser::parsePolynomial}, {Keyword::Cylinder, &Parser::parseCylinder},
+        {Keyword::Disc, &Parser::parseDisc}, {Keyword::HeightField, &Parser::parseHeightField},
+        {Keyword::Isosurface, &Parser::parseIsosurface}, {Keyword::JuliaFractal, &Parser::parseJuliaFractal},
+        {Keyword::Lathe, &Parser::parseLathe}, {Keyword::Mesh, &Parser::parseMesh},
+        {Keyword::Mesh2, &Parser::parseMesh2}, {Keyword::Ovus, &Parser::parseOvus},
+        {Keyword::Parametric, &Parser::parseParametric}, {Keyword::Plane, &Parser::parsePlane},
+        {Keyword::Poly, &Parser::parsePolynomial}, {Keyword::Polygon, &Parser::parsePolygon},
+        {Keyword::Polynomial, &Parser::parsePolynomialTerms}, {Keyword::Prism, &Parser::parsePrism},
+        {Keyword::Quadric, &Parser::parseQuadric}, {Keyword::Quartic, &Parser::parsePolynomial},
+        {Keyword::SmoothTriangle, &Parser::parseSmoothTriangle}, {Keyword::Sor, &Parser::parseSor},
+        {Keyword::Sphere, &Parser::parseSphere}, {Keyword::SphereSweep, &Parser::parseSphereSweep},
+        {Keyword::Superellipsoid, &Parser::parseSuperellipsoid}, {Keyword::Text, &Parser::parseText},
+        {Keyword::Torus, &Parser::parseTorus}, {Keyword::Triangle, &Parser::parseTriangle},
+    };
+    const auto found = rules.find(keyword);
+    return found == rules.end() ? nullptr : found->second;
+}
+
+Token Parser::beginShape() {
+    const Token keyword = take();
+    expect(TokenKind::LeftBrace, ("after '" + keyword.text + "'").c_str());
+    return keyword;
+}
+
+glm::dvec2 Parser::parseUvVector() {
+    const SourceLocation where = peek().location;
+    const Value v = parseExpression();
+    if (!v.isNumeric()) throw SceneError(where, "expected a 2-d vector, found a " + v.kindName());
+    const VectorValue uv = v.asVector(2);
+    return {uv[0], uv[1]};
+}
+
+int Parser::parseCount(const char* what) {
+    const SourceLocation where = peek().location;
+    const double count = parseFloat();
+    if (count < 0 || count > 1e8) throw SceneError(where, std::string("impossible number of ") + what);
+    return int(count);
+}
+
+// A switch written as a bare keyword or followed by a boolean: `hierarchy`, `hierarchy off`.
+bool Parser::parseOptionalSwitch() { return beginsFloat(peekOperator()) ? parseCondition() : true; }
+
+// ---------------------------------------------------------------------------------------------------
+// Simple shapes
+
+Shape Parser::parseSphere() {
+    beginShape();
+    Sphere sphere;
+    sphere.center = parseVector();
+    acceptComma();
+    sphere.radius = parseFloat();
+    return sphere;
+}
+
+Shape Parser::parsePlane() {
+    beginShape();
+    Plane plane;
+    const Token normalToken = peek();
+    plane.normal = parseVector();
+    const double length = glm::length(plane.normal);
+    if (length == 0) throw SceneError(normalToken.location, "degenerate plane normal");
+    acceptComma();
+    // The plane is dot(p, normal) = distance with the normal as written; dividing both by the normal's
+    // length keeps that equation and leaves a unit normal.
+    plane.distance = parseFloat() / length;
+    plane.normal /= length;
+    return plane;
+}
+
+Shape Parser::parseBox() {
+    beginShape();
+    const glm::dvec3 a = parseVector();
+    acceptComma();
+    const glm::dvec3 b = parseVector();
+    return Box{glm::min(a, b), glm::max(a, b)};
+}
+
+Shape Parser::parseCylinder() {
+    const Token keyword = beginShape();
+    Cylinder cylinder;
+    cylinder.base = parseVector();
+    acceptComma();
+    cylinder.cap = parseVector();
+    acceptComma();
+    cylinder.radius = parseFloat();
+    cylinder.open = accept(Keyword::Open);
+    if (glm::length(cylinder.cap - cylinder.base) < kEpsilon)
+        throw SceneError(keyword.location, "Degenerate cylinder, base point = apex point.");
+    return cylinder;
+}
+
+Shape Parser::parseCone() {
+    const Token keyword = beginShape();
+    Cone cone;
+    cone.base = parseVector();
+    acceptComma();
+    cone.baseRadius = parseFloat();
+    acceptComma();
+    cone.cap = parseVector();
+    acceptComma();
+    cone.capRadius = parseFloat();
+    cone.open = accept(Keyword::Open);
+    if (glm::length(cone.cap - cone.base) < kEpsilon) throw SceneError(keyword.location, "Degenerate cone/cylinder.");
+    return cone;
+}
+
+Shape Parser::parseDisc() {
+    beginShape();
+    Disc disc;
+    disc.center = parseVector();
+    acceptComma();
+    const Token normalToken = peek();
+    const glm::dvec3 normal = parseVector();
+    acceptComma();
+    disc.radius = parseFloat();
+    if (peekOperator().is(TokenKind::Comma)) {
+        takeRaw();
+        disc.holeRadius = parseFloat();
+    }
+    const double length = glm::length(normal);
+    if (length < kEpsilon) throw SceneError(normalToken.location, "degenerate disc normal");
+    disc.normal = normal / length;
+    return disc;
+}
+
+Shape Parser::parseTorus() {
+    beginShape();
+    Torus torus;
+    torus.majorRadius = parseFloat();
+    acceptComma();
+    torus.minorRadius = parseFloat();
+    return torus;
+}
+
+Shape Parser::parseTriangle() {
+    const Token keyword = beginShape();
+    Triangle triangle;
+    for (int i = 0; i < 3; ++i) {
+        triangle.corners[i] = parseVector();
+        if (i < 2) acceptComma();
+    }
+    const auto& c = triangle.corners;
+    if (degenerateTriangle(c[0], c[1], c[2])) warn(keyword.location, "Degenerate triangle. Please remove.");
+    return triangle;
+}
+
+Shape Parser::parseSmoothTriangle() {
+    const Token keyword = beginShape();
+    SmoothTriangle triangle;
+    for (int i = 0; i < 3; ++i) {
+        triangle.corners[i] = parseVector();
+        acceptComma();
+        triangle.normals[i] = parseVector();
+        if (i < 2) acceptComma();
+    }
+    const auto& c = triangle.corners;
+    if (degenerateTriangle(c[0], c[1], c[2])) warn(keyword.location, "Degenerate triangle. Please remove.");
+    return triangle;
+}
+
+Shape Parser::parsePolygon() {
+    const Token keyword = beginShape();
+    const int count = parseCount("polygon points");
+    if (count < 3) throw SceneError(keyword.location, "Polygon needs at least three points.");
+    Polygon polygon;
+    for (int i = 0; i < count; ++i) {
+        acceptComma();
+        polygon.points.push_back(parseVector());
+    }
+    if (polygon.points.front() != polygon.points.back()) {
+        warn(keyword.location, "Polygon not closed. Closing it.");
+        polygon.points.push_back(polygon.points.front());
+    }
+    return polygon;
+}
+
+Shape Parser::parseSuperellipsoid() {
+    beginShape();
+    const glm::dvec2 exponents = parseUvVector();
+    return Superellipsoid{exponents.x, exponents.y};
+}
+
+Shape Parser::parseQuadric() {
+    beginShape();
+    Quadric quadric;
+    quadric.squares = parseVector();
+    acceptComma();
+    quadric.mixed = parseVector();
+    acceptComma();
+    quadric.linear = parseVector();
+    acceptComma();
+    quadric.constant = parseFloat();
+    return quadric;
+}
+
+Shape Parser::parseOvus() {
+    beginShape();
+    Ovus ovus;
+    ovus.bottomRadius = parseFloat();
+    acceptComma();
+    ovus.topRadius = parseFloat();
+    return ovus;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Polynomials
+
+namespace {
+
+int termCount(int order) { return (order + 1) * (order + 2) * (order + 3) / 6; }
+
+// Where the term x^i y^j z^k sits in POV-Ray's coefficient order: by falling total degree, then
+// falling power of x, then of y.
+int termIndex(int order, int i, int j, int k) {
+    int index = 0;
+    const int degree = i + j + k;
+    for (int d = order; d > degree; --d) index += (d + 1) * (d + 2) / 2;
+    for (int a = degree; a > i; --a) index += degree - a + 1;
+    return index + (degree - i - j);
+    (void)k;
+}
+
+}  // namespace
+
+// cubic { <20 coefficients> }, quartic { <35> }, poly { ORDER, <coefficients> }.
+Shape Parser::parsePolynomial() {
+    const Token keyword = beginShape();
+    Polynomial polynomial;
+    if (keyword.is(Keyword::Cubic)) polynomial.order = 3;
+    else if (keyword.is(Keyword::Quartic)) polynomial.order = 4;
+    else {
+        const SourceLocation where = peek().location;
+        polynomial.order = int(parseFloat());
+        if (polynomial.order < 2 || polynomial.order > 35)
+            throw SceneError(where, "Order of poly is out of range.");
+        acceptComma();
+    }
+    // The coefficients are one vector literal, longer than the five components an expression holds.
+    const Token open = expect(TokenKind::LeftAngle, "to start the coefficients");
+    const int count = termCount(polynomial.order);
+    ++insideVector_;
+    for (int i = 0; i < count; ++i) {
+        polynomial.coefficients.push_back(parseFloat());
+        if (i + 1 < count) acceptComma();  // as in any vector, the commas may go
+    }
+    --insideVector_;
+    if (!peek().is(TokenKind::RightAngle))
+        throw SceneError(open.location, keyword.text + " needs " + std::to_string(count) + " coefficients");
+    take();
+    return polynomial;
+}
+
+// polynomial { ORDER, xyz(i, j, k): COEFFICIENT, ... }
+Shape Parser::parsePolynomialTerms() {
+    beginShape();
+    Polynomial polynomial;
+    const SourceLocation where = peek().location;
+    polynomial.order = int(parseFloat());
+    if (polynomial.order < 2 || polynomial.order > 35) throw SceneError(where, "Order of poly is out of range.");
+    polynomial.coefficients.assign(termCount(polynomial.order), 0.0);
+    for (;;) {
+        acceptComma();
+        if (!peek().is(Keyword::Xyz)) break;
+        const Token xyz = take();
+        expect(TokenKind::LeftParen, "after 'xyz'");
+        const int i = int(parseFloat());
+        acceptComma();
+        const int j = int(parseFloat());
+        acceptComma();
+        const int k = int(parseFloat());
+        expect(TokenKind::RightParen, "to close xyz(...)");
+        expect(TokenKind::Colon, "after xyz(...)");
+        const double coefficient = parseFloat();
+        if (i < 0 || j < 0 || k < 0 || i + j + k > polynomial.order)
+            throw SceneError(xyz.location, "Polynomial term out of range.");
+        polynomial.coefficients[termIndex(polynomial.order, i, j, k)] = coefficient;
+    }
+    return polynomial;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Swept and turned outlines
+
+namespace {
+
+bool acceptSpline(SplineKind& choice, Keyword keyword) {
+    switch (keyword) {
+    case Keyword::LinearSpline: choice = SplineKind::Linear; return true;
+    case Keyword::QuadraticSpline: choice = SplineKind::Quadratic; return true;
+    case Keyword::CubicSpline: choice = SplineKind::Cubic; return true;
+    case Keyword::BezierSpline: choice = SplineKind::Bezier; return true;
+    default: return false;
+    }
+}
+
+}  // namespace
+
+// prism { [SPLINE] [SWEEP] HEIGHT1, HEIGHT2, N, <POINT>... [open] }
+Shape Parser::parsePrism() {
+    const Token keyword = beginShape();
+    Prism prism;
+    for (;;) {
+        const Token& next = peek();
+        if (next.is(TokenKind::Keyword) && acceptSpline(prism.spline, next.keyword)) take();
+        else if (accept(Keyword::LinearSweep)) prism.conicSweep = false;
+        else if (accept(Keyword::ConicSweep)) prism.conicSweep = true;
+        else break;
+    }
+    prism.height1 = parseFloat();
+    acceptComma();
+    prism.height2 = parseFloat();
+    acceptComma();
+    const int count = parseCount("prism points");
+    for (int i = 0; i < count; ++i) {
+        acceptComma();
+        prism.points.push_back(parseUvVector());
+    }
+    struct Minimum {
+        SplineKind spline;
+        int points;
+        const char* message;
+    };
+    static constexpr Minimum minimums[] = {
+        {SplineKind::Linear, 3, "Prism with linear splines must have at least three points."},
+        {SplineKind::Quadratic, 5, "Prism with quadratic splines must have at least five points."},
+        {SplineKind::Cubic, 6, "Prism with cubic splines must have at least six points."},
+    };
+    for (const Minimum& minimum : minimums) {
+        if (prism.spline == minimum.spline && count < minimum.points) throw SceneError(keyword.location, minimum.message);
+    }
+    if (prism.spline == SplineKind::Bezier && count % 4 != 0)
+        throw SceneError(keyword.location, "Prism with Bezier splines must have four points per segment.");
+    if (prism.spline == SplineKind::Linear && prism.points.front() != prism.points.back()) {
+        // Each closed loop ends where it began; a last loop left open is closed, as POV-Ray does.
+        std::size_t start = 0;
+        for (std::size_t i = 1; i < prism.points.size(); ++i) {
+            if (prism.points[i] == prism.points[start]) start = i + 1;
+        }
+        if (start < prism.points.size()) {
+            warn(keyword.location, "Linear prism not closed. Closing it.");
+            prism.points.push_back(prism.points[start]);
+        }
+    }
+    prism.open = accept(Keyword::Open);
+    return prism;
+}
+
+// lathe { [SPLINE] N, <POINT>... }
+Shape Parser::parseLathe() {
+    const Token keyword = beginShape();
+    Lathe lathe;
+    while (peek().is(TokenKind::Keyword) && acceptSpline(lathe.spline, peek().keyword)) take();
+    const int count = parseCount("lathe points");
+    for (int i = 0; i < count; ++i) {
+        acceptComma();
+        lathe.points.push_back(parseUvVector());
+    }
+    struct Minimum {
+        SplineKind spline;
+        int points;
+        const char* message;
+    };
+    // POV-Ray 3.7's message for cubic lathes does say "Prism".
+    static constexpr Minimum minimums[] = {
+        {SplineKind::Linear, 2, "Lathe with linear splines must have at least two points."},
+        {SplineKind::Quadratic, 3, "Lathe with quadratic splines must have at least three points."},
+        {SplineKind::Cubic, 4, "Prism with cubic splines must have at least four points."},
+    };
+    for (const Minimum& minimum : minimums) {
+        if (lathe.spline == minimum.spline && count < minimum.points) throw SceneError(keyword.location, minimum.message);
+    }
+    if (lathe.spline == SplineKind::Bezier && count % 4 != 0)
+        throw SceneError(keyword.location, "Lathe with Bezier splines must have four points per segment.");
+    return lathe;
+}
+
+// sor { N, <POINT>... [open] }
+Shape Parser::parseSor() {
+    const Token keyword = beginShape();
+    Sor sor;
+    const int count = parseCount("sor points");
+    for (int i = 0; i < count; ++i) {
+        acceptComma();
+        sor.points.push_back(parseUvVector());
+    }
+    if (count < 4) throw SceneError(keyword.location, "Surface of revolution must have at least four points.");
+    // The heights between the two guide points must rise.
+    for (int i = 1; i + 2 < count; ++i) {
+        if (sor.points[i].y >= sor.points[i + 1].y)
+            throw SceneError(keyword.location, "Incorrect point in surface of revolution.");
+    }
+    sor.open = accept(Keyword::Open);
+    return sor;
+}
+
+// sphere_sweep { linear_spline | b_spline | cubic_spline  N, <CENTER>, RADIUS ... [tolerance T] }
+Shape Parser::parseSphereSweep() {
+    const Token keyword = beginShape();
+    SphereSweep sweep;
+    const Token kind = take();
+    int minimum = 2;
+    if (kind.is(Keyword::LinearSpline)) sweep.kind = SweepKind::Linear;
+    else if (kind.is(Keyword::BSpline)) sweep.kind = SweepKind::BSpline, minimum = 4;
+    else if (kind.is(Keyword::CubicSpline)) sweep.kind = SweepKind::CubicSpline, minimum = 4;
+    else unexpected(kind, "linear_spline, b_spline or cubic_spline");
+    const int count = parseCount("spheres");
+    if (count < minimum) throw SceneError(keyword.location, "Too few modeling spheres for interpolation type.");
+    for (int i = 0; i < count; ++i) {
+        acceptComma();
+        SphereSweep::Sphere sphere;
+        sphere.center = parseVector();
+        acceptComma();
+        sphere.radius = parseFloat();
+        sweep.spheres.push_back(sphere);
+    }
+    if (accept(Keyword::Tolerance)) sweep.tolerance = parseFloat();
+    return sweep;
+}
+
+// bicubic_patch { [type T] [flatness F] [u_steps U] [v_steps V] [accuracy A] 16 POINTS }
+Shape Parser::parseBicubicPatch() {
+    const Token keyword = beginShape();
+    BicubicPatch patch;
+    for (;;) {
+        if (accept(Keyword::Type)) patch.type = int(parseFloat());
+        else if (accept(Keyword::Flatness)) patch.flatness = parseFloat();
+        else if (accept(Keyword::USteps)) patch.uSteps = int(parseFloat());
+        else if (accept(Keyword::VSteps)) patch.vSteps = int(parseFloat());
+        else if (accept(Keyword::Accuracy)) patch.accuracy = parseFloat();
+        else break;
+        acceptComma();
+    }
+    // The old form gives type, flatness, u_steps and v_steps as four bare numbers.
+    const Token& next = peek();
+    if (next.is(TokenKind::Number) || next.is(TokenKind::Minus) || next.is(TokenKind::Plus) || next.is(TokenKind::LeftParen)) {
+        warn(next.location, "Should use keywords for bicubic parameters.");
+        patch.type = int(parseFloat());
+        acceptComma();
+        patch.flatness = parseFloat();
+        acceptComma();
+        patch.uSteps = int(parseFloat());
+        acceptComma();
+        patch.vSteps = int(parseFloat());
+        acceptComma();
+    }
+    if (patch.type != 0 && patch.type != 1) throw SceneError(keyword.location, "Patch type must be 0 or 1.");
+    for (int i = 0; i < 16; ++i) {
+        patch.points[i] = parseVector();
+        if (i < 15) acceptComma();
+    }
+    return patch;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Blob
+
+// blob { [threshold T] COMPONENT... [sturm] [hierarchy] } where COMPONENT is
+// sphere { <C>, R, [strength] S [MODIFIERS] }, cylinder { <A>, <B>, R, [strength] S [MODIFIERS] } or
+// the old `component S, R, <C>`.
+Shape Parser::parseBlob() {
+    const Token keyword = beginShape();
+    Blob blob;
+    for (;;) {
+        if (accept(Keyword::Threshold)) {
+            blob.threshold = parseFloat();
+            continue;
+        }
+        if (accept(Keyword::Component)) {
+            BlobComponent component;
+            component.strength = parseFloat();
+            acceptComma();
+            component.radius = parseFloat();
+            acceptComma();
+            component.center = parseVector();
+            blob.components.push_back(component);
+            continue;
+        }
+        const bool sphere = peek().is(Keyword::Sphere);
+        if (!sphere && !peek().is(Keyword::Cylinder)) break;
+        blob.components.push_back(parseBlobComponent(sphere));
+    }
+    if (blob.components.empty()) throw SceneError(keyword.location, "Need at least one component in a blob.");
+    return blob;
+}
+
+BlobComponent Parser::parseBlobComponent(bool sphere) {
+    beginShape();
+    BlobComponent component;
+    component.texture = defaultTexture_;
+    component.kind = sphere ? BlobComponent::Kind::Sphere : BlobComponent::Kind::Cylinder;
+    component.center = parseVector();
+    acceptComma();
+    if (!sphere) {
+        component.end = parseVector();
+        acceptComma();
+    }
+    component.radius = parseFloat();
+    acceptComma();
+    accept(Keyword::Strength);
+    component.strength = parseFloat();
+    for (;;) {
+        if (parseTransformItem(component.transform)) continue;
+        const Token& token = peek();
+        if (token.is(Keyword::Pigment)) parsePigment(component.texture.pigment);
+        else if (token.is(Keyword::Finish)) parseFinish(component.texture.finish);
+        else if (token.is(Keyword::Texture)) parseTexture(component.texture);
+        else if (token.is(Keyword::Normal)) skipBlock(take());
+        else if (accept(TokenKind::RightBrace)) break;
+        else reject(take(), "a blob component modifier or '}'");
+        component.hasTexture = true;
+    }
+    return component;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Height field
+
+// height_field { TYPE "FILE" | "FILE" | function W, H { FUNCTION } [gamma G] [premultiplied B] [smooth]
+// [water_level W] }
+Shape Parser::parseHeightField() {
+    beginShape();
+    HeightField field;
+    static const std::map<Keyword, const char*> formats = {
+        {Keyword::Gif, "gif"}, {Keyword::Tga, "tga"}, {Keyword::Pot, "pot"}, {Keyword::Png, "png"},
+        {Keyword::Pgm, "pgm"}, {Keyword::Ppm, "ppm"}, {Keyword::Jpeg, "jpeg"}, {Keyword::Tiff, "tiff"},
+        {Keyword::Exr, "exr"}, {Keyword::Hdr, "hdr"}, {Keyword::Sys, "sys"}, {Keyword::Iff, "iff"},
+        {Keyword::Bmp, "bmp"},
+    };
+    const Token& first = peek();
+    if (first.is(Keyword::Function)) {
+        const Token keyword = take();
+        field.format = "function";
+        field.functionColumns = int(parseFloat());
+        acceptComma();
+        field.functionRows = int(parseFloat());
+        skipBlock(keyword);  // the function itself waits for user functions
+    } else {
+        if (first.is(TokenKind::Keyword) && formats.count(first.keyword)) field.format = formats.at(take().keyword);
+        const Token nameToken = peek();
+        const std::string name = parseString();
+        if (field.format.empty()) field.format = std::filesystem::path(name).extension().string().substr(1);
+        field.file = findImageFile(name, field.format, nameToken.location).string();
+        field.grid = loadHeightGrid(field.file, field.format, nameToken.location);
+    }
+    for (;;) {
+        if (accept(Keyword::Smooth)) field.smooth = true;
+        else if (accept(Keyword::WaterLevel)) field.waterLevel = parseFloat();
+        else if (accept(Keyword::Gamma)) parseFloat();  // heights are data: POV-Ray 3.7 ignores it here
+        else if (accept(Keyword::Premultiplied)) parseOptionalSwitch();
+        else break;
+    }
+    return field;
+}
+
+std::filesystem::path Parser::findImageFile(const std::string& name, const std::string& format, SourceLocation where) {
+    std::error_code ignored;
+    // As POV-Ray: the name as written, else with the format's extension appended.
+    for (const std::string& candidate : {name, name + "." + format}) {
+        const auto path = tokens_.resolve(candidate);
+        if (!path.empty() && std::filesystem::is_regular_file(path, ignored)) return path;
+    }
+    throw SceneError(where, "Cannot find file '" + name + "', even after trying to append file type extension.");
+}
+
+std::shared_ptr<const HeightGrid> Parser::loadHeightGrid(const std::string& file, const std::string& format,
+                                                         SourceLocation where) {
+    Image image;
+    try {
+        image = readImage(file);
+    } catch (const std::exception& error) {
+        // Not a parse error: the shape stays in the scene, without heights, and is reported.
+        warn(where, "cannot read height_field image '" + file + "': " + error.what());
+        return nullptr;
+    }
+    auto grid = std::make_shared<HeightGrid>();
+    grid->columns = image.width;
+    grid->rows = image.height;
+    grid->heights.resize(image.pixels.size());
+    // POV-Ray's TGA and POT height fields carry 16 bits as red (high byte) and green (low byte); other
+    // images give their grey value. Image row 0 is the top, which is the far edge (z = 1).
+    const bool twoBytes = format == "tga" || format == "pot";
+    for (int row = 0; row < image.height; ++row) {
+        for (int column = 0; column < image.width; ++column) {
+            const glm::vec4& p = image.at(column, image.height - 1 - row);
+            const float height = twoBytes ? (std::round(p.r * 255.0f) * 256.0f + std::round(p.g * 255.0f)) / 65535.0f
+                                          : 0.299f * p.r + 0.587f * p.g + 0.114f * p.b;
+            grid->heights[std::size_t(row) * image.width + column] = height;
+        }
+    }
+    return grid;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Text
+
+// text { ttf "FONT" "STRING" THICKNESS, OFFSET }
+Shape Parser::parseText() {
+    const Token keyword = beginShape();
+    Text text;
+    const Token kind = take();
+    if (!kind.is(Keyword::Ttf)) unexpected(kind, "'ttf'");
+    const Token fontToken = peek();
+    text.font = parseString();
+    acceptComma();
+    // As POV-Ray: the name as written, else with ".ttf" appended. POV-Ray stops at a font it cannot
+    // find; povtrace keeps the text (without glyphs) and warns, so that the rest of the scene renders.
+    std::error_code ignored;
+    for (const std::string& candidate : {text.font, text.font + ".ttf"}) {
+        const auto path = tokens_.resolve(candidate);
+        if (!path.empty() && std::filesystem::is_regular_file(path, ignored)) {
+            text.fontPath = path.string();
+            break;
+        }
+    }
+    if (text.fontPath.empty())
+        warn(fontToken.location, "Cannot find file '" + text.font + "', even after trying to append file type extension.");
+    text.text = decodeUtf8(parseString());
+    acceptComma();
+    text.thickness = parseFloat();
+    acceptComma();
+    const Value offset = parseExpression();
+    if (!offset.isNumeric()) throw SceneError(keyword.location, "expected the text's offset");
+    text.offset = offset.isFloat() ? glm::dvec3(offset.number(), 0, 0) : offset.asVector(3).xyz();
+    return text;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Meshes
+
+// mesh { TRIANGLE... [inside_vector V] } with triangle { A, B, C [uv_vectors ...] [texture] } and
+// smooth_triangle { A, NA, B, NB, C, NC [uv_vectors ...] [texture] }.
+Shape Parser::parseMesh() {
+    const Token keyword = beginShape();
+    auto data = std::make_shared<MeshData>();
+    for (;;) {
+        const bool smooth = peek().is(Keyword::SmoothTriangle);
+        if (!smooth && !peek().is(Keyword::Triangle)) break;
+        parseMeshTriangle(*data, smooth);
+    }
+    if (data->triangles.empty()) throw SceneError(keyword.location, "No triangles in triangle mesh.");
+    Mesh mesh;
+    mesh.data = std::move(data);
+    if (accept(Keyword::InsideVector)) mesh.insideVector = parseVector();
+    return mesh;
+}
+
+void Parser::parseMeshTriangle(MeshData& data, bool smooth) {
+    beginShape();
+    std::array<glm::dvec3, 3> corners{}, normals{};
+    for (int i = 0; i < 3; ++i) {
+        corners[i] = parseVector();
+        acceptComma();
+        if (smooth) {
+            normals[i] = parseVector();
+            acceptComma();
+        }
+    }
+    MeshTriangle triangle;
+    for (int i = 0; i < 3; ++i) {
+        triangle.vertices[i] = int(data.vertices.size());
+        data.vertices.push_back(corners[i]);
+        if (smooth) {
+            triangle.normals[i] = int(data.normals.size());
+            data.normals.push_back(normals[i]);
+        }
+    }
+    if (accept(Keyword::UvVectors)) {
+        for (int i = 0; i < 3; ++i) {
+            triangle.uvs[i] = int(data.uvs.size());
+            data.uvs.push_back(parseUvVector());
+            if (i < 2) acceptComma();
+        }
+    }
+    auto addTexture = [&](int slot) {
+        Texture texture = defaultTexture_;
+        parseTexture(texture);
+        triangle.textures[slot] = int(data.textures.size());
+        data.textures.push_back(texture);
+    };
+    if (peek().is(Keyword::Texture)) {
+        addTexture(0);
+    } else if (accept(Keyword::TextureList)) {
+        expect(TokenKind::LeftBrace, "after 'texture_list'");
+        for (int i = 0; i < 3; ++i) addTexture(i);
+        expect(TokenKind::RightBrace, "to close the texture_list");
+    }
+    expect(TokenKind::RightBrace, "to close the mesh triangle");
+    // As POV-Ray, a mesh leaves out its degenerate triangles without a word.
+    if (degenerateTriangle(corners[0], corners[1], corners[2])) return;
+    data.triangles.push_back(triangle);
+}
+
+namespace {
+
+template <typename T>
+void checkIndex(int index, const std::vector<T>& table, SourceLocation where, const char* message) {
+    if (index < 0 || std::size_t(index) >= table.size()) throw SceneError(where, message);
+}
+
+}  // namespace
+
+// mesh2 { vertex_vectors { N, <V>... } [normal_vectors { N, <V>... }] [uv_vectors { N, <UV>... }]
+//         [texture_list { N, texture {...}... }] face_indices { N, <A,B,C> [, T [, T2, T3]]... }
+//         [normal_indices { N, <A,B,C>... }] [uv_indices { N, <A,B,C>... }] [inside_vector V] }
+Shape Parser::parseMesh2() {
+    const Token keyword = beginShape();
+    auto data = std::make_shared<MeshData>();
+    auto readList = [&](Keyword listKeyword, auto readItem) -> bool {
+        if (!peek().is(listKeyword)) return false;
+        const Token list = take();
+        expect(TokenKind::LeftBrace, ("after '" + list.text + "'").c_str());
+        const int count = parseCount("items");
+        for (int i = 0; i < count; ++i) {
+            acceptComma();
+            readItem(i);
+        }
+        acceptComma();
+        expect(TokenKind::RightBrace, ("to close the " + list.text).c_str());
+        return true;
+    };
+    auto readTriple = [&]() {
+        const glm::dvec3 v = parseVector();
+        return std::array<int, 3>{int(v.x), int(v.y), int(v.z)};
+    };
+    if (!readList(Keyword::VertexVectors, [&](int) { data->vertices.push_back(parseVector()); }))
+        unexpected(peek(), "'vertex_vectors'");
+    readList(Keyword::NormalVectors, [&](int) { data->normals.push_back(parseVector()); });
+    readList(Keyword::UvVectors, [&](int) { data->uvs.push_back(parseUvVector()); });
+    readList(Keyword::TextureList, [&](int) {
+        Texture texture = defaultTexture_;
+        parseTexture(texture);
+        data->textures.push_back(texture);
+    });
+    std::vector<std::pair<MeshTriangle, SourceLocation>> faces;
+    const bool haveFaces = readList(Keyword::FaceIndices, [&](int) {
+        const SourceLocation where = peek().location;
+        MeshTriangle triangle;
+        triangle.vertices = readTriple();
+        for (int corner = 0; corner < 3; ++corner) {
+            if (corner > 0 && triangle.textures[0] < 0) break;
+            if (!peekOperator().is(TokenKind::Comma)) break;
+            takeRaw();
+            if (!beginsFloat(peek())) break;
+            triangle.textures[corner] = int(parseFloat());
+            if (corner == 0 && !peekOperator().is(TokenKind::Comma)) break;
+        }
+        faces.push_back({triangle, where});
+    });
+    if (!haveFaces) unexpected(peek(), "'face_indices'");
+    std::size_t normalFace = 0, uvFace = 0;
+    const bool haveNormals = readList(Keyword::NormalIndices, [&](int) {
+        const auto triple = readTriple();
+        if (normalFace < faces.size()) faces[normalFace++].first.normals = triple;
+    });
+    const bool haveUvs = readList(Keyword::UvIndices, [&](int) {
+        const auto triple = readTriple();
+        if (uvFace < faces.size()) faces[uvFace++].first.uvs = triple;
+    });
+    Mesh mesh;
+    mesh.fromMesh2 = true;
+    if (accept(Keyword::InsideVector)) mesh.insideVector = parseVector();
+    for (auto& [triangle, where] : faces) {
+        // Without normal_indices (uv_indices), the face indices index the normals (uvs) too.
+        if (!haveNormals && !data->normals.empty()) triangle.normals = triangle.vertices;
+        if (!haveUvs && !data->uvs.empty()) triangle.uvs = triangle.vertices;
+        for (int corner = 0; corner < 3; ++corner) {
+            checkIndex(triangle.vertices[corner], data->vertices, where, "Mesh face index out of range.");
+            if (triangle.normals[corner] >= 0)
+                checkIndex(triangle.normals[corner], data->normals, where, "Mesh normal index out of range.");
+            if (triangle.uvs[corner] >= 0) checkIndex(triangle.uvs[corner], data->uvs, where, "Mesh uv index out of range.");
+            if (triangle.textures[corner] >= 0)
+                checkIndex(triangle.textures[corner], data->textures, where, "Texture index out of range in mesh2.");
+        }
+        const auto& v = triangle.vertices;
+        if (degenerateTriangle(data->vertices[v[0]], data->vertices[v[1]], data->vertices[v[2]])) continue;
+        data->triangles.push_back(triangle);
+    }
+    if (data->triangles.empty()) throw SceneError(keyword.location, "No triangles in triangle mesh.");
+    mesh.data = std::move(data);
+    return mesh;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Shapes defined by functions. Their function { } blocks are read and not modelled yet.
+
+void Parser::skipFunctionBlock() {
+    const Token keyword = take();
+    if (!keyword.is(Keyword::Function)) unexpected(keyword, "'function'");
+    skipBlock(keyword);
+}
+
+// contained_by { box { A, B } } or contained_by { sphere { C, R } }
+Container Parser::parseContainer() {
+    take();
+    expect(TokenKind::LeftBrace, "after 'contained_by'");
+    Container container;
+    const Token kind = take();
+    expect(TokenKind::LeftBrace, "after the container's shape");
+    if (kind.is(Keyword::Box)) {
+        container.corner1 = parseVector();
+        acceptComma();
+        container.corner2 = parseVector();
+    } else if (kind.is(Keyword::Sphere)) {
+        container.sphere = true;
+        container.center = parseVector();
+        acceptComma();
+        container.radius = parseFloat();
+    } else {
+        unexpected(kind, "'box' or 'sphere'");
+    }
+    expect(TokenKind::RightBrace, "to close the container's shape");
+    expect(TokenKind::RightBrace, "to close contained_by");
+    return container;
+}
+
+// isosurface { function { ... } [contained_by { ... }] [threshold F] [accuracy F] [max_gradient F]
+//              [evaluate P0, P1, P2] [open] [max_trace N | all_intersections] }
+Shape Parser::parseIsosurface() {
+    beginShape();
+    Isosurface iso;
+    skipFunctionBlock();
+    for (;;) {
+        const Token& token = peek();
+        if (token.is(Keyword::ContainedBy)) iso.containedBy = parseContainer();
+        else if (accept(Keyword::Threshold)) iso.threshold = parseFloat();
+        else if (accept(Keyword::Accuracy)) iso.accuracy = parseFloat();
+        else if (accept(Keyword::MaxGradient)) iso.maxGradient = parseFloat();
+        else if (accept(Keyword::Evaluate)) {
+            glm::dvec3 e;
+            e.x = parseFloat();
+            acceptComma();
+            e.y = parseFloat();
+            acceptComma();
+            e.z = parseFloat();
+            iso.evaluate = e;
+        } else if (accept(Keyword::Open)) iso.open = true;
+        else if (accept(Keyword::MaxTrace)) iso.maxTrace = int(parseFloat());
+        else if (accept(Keyword::AllIntersections)) iso.allIntersections = true;
+        else break;
+    }
+    return iso;
+}
+
+// parametric { function { X } function { Y } function { Z } <U1, V1>, <U2, V2> [contained_by { ... }]
+//              [max_gradient F] [accuracy F] [precompute DEPTH, x, y, z] }
+Shape Parser::parseParametric() {
+    beginShape();
+    Parametric parametric;
+    for (int i = 0; i < 3; ++i) skipFunctionBlock();
+    parametric.uvMin = parseUvVector();
+    acceptComma();
+    parametric.uvMax = parseUvVector();
+    for (;;) {
+        const Token& token = peek();
+        if (token.is(Keyword::ContainedBy)) parametric.containedBy = parseContainer();
+        else if (accept(Keyword::MaxGradient)) parametric.maxGradient = parseFloat();
+        else if (accept(Keyword::Accuracy)) parametric.accuracy = parseFloat();
+        else if (accept(Keyword::Precompute)) {
+            parametric.precomputeDepth = int(parseFloat());
+            for (;;) {
+                acceptComma();
+                if (accept(Keyword::X)) parametric.precomputeX = true;
+                else if (accept(Keyword::Y)) parametric.precomputeY = true;
+                else if (accept(Keyword::Z)) parametric.precomputeZ = true;
+                else break;
+            }
+        } else break;
+    }
+    return parametric;
+}
+
+// julia_fractal { <P> [quaternion | hypercomplex] [FUNCTION] [max_iteration N] [precision F]
+//                 [slice <NORMAL>, DISTANCE] }
+Shape Parser::parseJuliaFractal() {
+    beginShape();
+    JuliaFractal julia;
+    {
+        const SourceLocation where = peek().location;
+        const Value v = parseExpression();
+        if (!v.isNumeric()) throw SceneError(where, "expected the julia parameter, a 4-d vector");
+        const VectorValue p = v.asVector(4);
+        julia.parameter = {p[0], p[1], p[2], p[3]};
+    }
+    static const std::map<Keyword, JuliaFunction> functions = {
+        {Keyword::Sqr, JuliaFunction::Sqr}, {Keyword::Cube, JuliaFunction::Cube}, {Keyword::Exp, JuliaFunction::Exp},
+        {Keyword::Reciprocal, JuliaFunction::Reciprocal}, {Keyword::Sin, JuliaFunction::Sin},
+        {Keyword::Asin, JuliaFunction::Asin}, {Keyword::Sinh, JuliaFunction::Sinh}, {Keyword::Asinh, JuliaFunction::Asinh},
+        {Keyword::Cos, JuliaFunction::Cos}, {Keyword::Acos, JuliaFunction::Acos}, {Keyword::Cosh, JuliaFunction::Cosh},
+        {Keyword::Acosh, JuliaFunction::Acosh}, {Keyword::Tan, JuliaFunction::Tan}, {Keyword::Atan, JuliaFunction::Atan},
+        {Keyword::Tanh, JuliaFunction::Tanh}, {Keyword::Atanh, JuliaFunction::Atanh}, {Keyword::Ln, JuliaFunction::Ln},
+    };
+    for (;;) {
+        const Token& token = peek();
+        if (accept(Keyword::Quaternion)) julia.algebra = JuliaAlgebra::Quaternion;
+        else if (accept(Keyword::Hypercomplex)) julia.algebra = JuliaAlgebra::Hypercomplex;
+        else if (token.is(TokenKind::Keyword) && functions.count(token.keyword)) julia.function = functions.at(take().keyword);
+        else if (accept(Keyword::Pwr)) {
+            julia.function = JuliaFunction::Pwr;
+            julia.exponent = parseUvVector();
+        } else if (accept(Keyword::MaxIteration)) julia.maxIteration = int(parseFloat());
+        else if (accept(Keyword::Precision)) julia.precision = parseFloat();
+        else if (accept(Keyword::Slice)) {
+            const SourceLocation where = peek().location;
+            const Value v = parseExpression();
+            if (!v.isNumeric()) throw SceneError(where, "expected the slice's normal, a 4-d vector");
+            const VectorValue n = v.asVector(4);
+            julia.sliceNormal = {n[0], n[1], n[2], n[3]};
+            acceptComma();
+            julia.sliceDistance = parseFloat();
+        } else break;
+    }
+    return julia;
+}
+
+}  // namespace povtrace

@@ -1,0 +1,30 @@
+#pragma once
+// height_field: a grid of heights over the unit square of x-z, height 0 to 1 along y.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace povtrace {
+
+struct HeightGrid {
+    int columns = 0;  // along x
+    int rows = 0;     // along z
+    // rows * columns heights in 0..1, row 0 at z = 0. POV-Ray keeps them as 16-bit values.
+    std::vector<float> heights;
+    float at(int column, int row) const { return heights[std::size_t(row) * columns + column]; }
+};
+
+struct HeightField {
+    // Where the heights came from: an image file (its format keyword and name) or a function.
+    std::string format;  // "png", "tga", ... or "function"
+    std::string file;    // the file as found, for images
+    int functionColumns = 0, functionRows = 0;  // the function form's resolution
+    // The grid; empty while it cannot be computed yet (the function form needs user functions).
+    std::shared_ptr<const HeightGrid> grid;
+    bool smooth = false;
+    double waterLevel = 0.0;  // heights below this are left out
+    bool hierarchy = true;
+};
+
+}  // namespace povtrace
