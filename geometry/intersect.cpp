@@ -107,4 +107,14 @@ bool fullyIntersectable(const SceneObject& object) {
     return self && std::all_of(object.clippedBy.begin(), object.clippedBy.end(), fullyIntersectable);
 }
 
+bool renderable(const Shape& shape) { return hasSurface(shape) && !std::holds_alternative<Mesh>(shape); }
+
+bool renderable(const SceneObject& object) {
+    const auto* csg = std::get_if<Csg>(&object.shape);
+    auto all = [](const std::vector<SceneObject>& list) {
+        return std::all_of(list.begin(), list.end(), [](const SceneObject& o) { return renderable(o); });
+    };
+    return (csg ? all(csg->children) : renderable(object.shape)) && all(object.clippedBy);
+}
+
 }  // namespace povtrace

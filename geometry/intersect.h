@@ -33,4 +33,9 @@ bool inside(const SceneObject& object, const glm::dvec3& point);
 // module intersects.
 bool fullyIntersectable(const SceneObject& object);
 
+// The same for what the renderer draws: meshes are left out until they have a bounding hierarchy, since
+// testing every triangle for every ray would take hours on real scenes.
+bool renderable(const Shape& shape);
+bool renderable(const SceneObject& object);
+
 }  // namespace povtrace

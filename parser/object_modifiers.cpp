@@ -5,6 +5,10 @@
 
 #include "parser/parser.h"
 
+#include "geometry/intersect.h"
+
+#include <algorithm>
+
 namespace povtrace {
 
 namespace {
@@ -52,13 +56,14 @@ bool Parser::parseGeometryModifier(SceneObject& object) {
             list.insert(list.end(), objects.begin(), objects.end());
         }
         expect(TokenKind::RightBrace, ("to close " + token.text).c_str());
-        if (clip) notRendered(token.location, "clipped_by");
+        if (clip && !std::all_of(list.begin(), list.end(), [](const SceneObject& o) { return renderable(o); }))
+            notRendered(token.location, "clipped_by with shapes not drawn yet");
         return true;
     }
     case Keyword::Inverse: {
         // Like POV-Ray, each `inverse` turns the object inside out again.
         object.inverse = !object.inverse;
-        notRendered(take().location, "inverse");
+        take();
         return true;
     }
     case Keyword::Sturm: {
@@ -89,6 +94,11 @@ bool Parser::parseGeometryModifier(SceneObject& object) {
             throw SceneError(token.location, "cutaway_textures can only be used with intersection and difference.");
         object.cutawayTextures = true;
         notRendered(token.location, "cutaway_textures");
+        return true;
+    }
+    case Keyword::UvMapping: {
+        object.uvMapping = true;
+        notRendered(take().location, "uv_mapping");
         return true;
     }
     case Keyword::Photons: parseObjectPhotons(object.photons); return true;

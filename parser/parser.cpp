@@ -3,6 +3,9 @@
 #include "parser/array.h"
 #include "parser/lookup.h"
 
+#include "geometry/intersect.h"
+#include "geometry/shape_hits.h"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -346,8 +349,7 @@ SceneObject Parser::parseObject() {
         const ShapeRule rule = shapeRule(first.keyword);
         if (!rule) reject(take(), "an object");
         object.shape = (this->*rule)();
-        if (!std::holds_alternative<Sphere>(object.shape) && !std::holds_alternative<Plane>(object.shape))
-            notRendered(where, shapeName(object.shape));
+        if (!renderable(object.shape)) notRendered(where, shapeName(object.shape));
         break;
     }
     }
@@ -366,7 +368,6 @@ Shape Parser::parseCsg() {
     case Keyword::Difference: csg.kind = CsgKind::Difference; break;
     default: csg.kind = CsgKind::Union; break;
     }
-    if (csg.kind != CsgKind::Union) notRendered(keyword.location, keyword.text);
     for (;;) {
         const Token& next = peek();
         if (beginsObject(next)) csg.children.push_back(parseObject());

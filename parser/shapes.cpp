@@ -479,7 +479,8 @@ Shape Parser::parseSphereSweep() {
     return sweep;
 }
 
-// bicubic_patch { [type T] [flatness F] [u_steps U] [v_steps V] [accuracy A] 16 POINTS }
+// bicubic_patch { [type T] [flatness F] [u_steps U] [v_steps V] [accuracy A] [uv_vectors UV1 UV2 UV3 UV4]
+//                 16 POINTS }
 Shape Parser::parseBicubicPatch() {
     const Token keyword = beginShape();
     BicubicPatch patch;
@@ -489,7 +490,12 @@ Shape Parser::parseBicubicPatch() {
         else if (accept(Keyword::USteps)) patch.uSteps = int(parseFloat());
         else if (accept(Keyword::VSteps)) patch.vSteps = int(parseFloat());
         else if (accept(Keyword::Accuracy)) patch.accuracy = parseFloat();
-        else break;
+        else if (accept(Keyword::UvVectors)) {
+            for (glm::dvec2& corner : patch.uvCorners) {
+                corner = parseUvVector();
+                acceptComma();
+            }
+        } else break;
         acceptComma();
     }
     // The old form gives type, flatness, u_steps and v_steps as four bare numbers.

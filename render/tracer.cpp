@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -31,22 +32,48 @@ Ray primaryRay(const Camera& camera, double x, double y, int width, int height) 
     return {camera.location, glm::normalize(camera.direction + sx * camera.right + sy * camera.up)};
 }
 
-Tracer::Tracer(const Scene& scene) : scene_(scene) {}
+Tracer::Tracer(const Scene& scene) : scene_(scene) {
+    // What the renderer draws so far: every object the geometry module intersects through and
+    // through. The parser reports the rest as not rendered.
+    for (const SceneObject& object : scene.objects) {
+        if (!renderable(object)) continue;
+        BoundingBox box = bounds(object);
+        // POV-Ray's boxes are kept in single precision: a margin covers their rounding.
+        const glm::dvec3 margin = 1e-5 * (glm::abs(box.minimum) + glm::abs(box.maximum)) + 1e-9;
+        drawn_.push_back({&object, {box.minimum - margin, box.maximum + margin}});
+    }
+}
 
 namespace {
-// What the renderer draws so far; the parser reports the rest as not rendered.
-bool drawn(const SceneObject& object) {
-    return std::holds_alternative<Sphere>(object.shape) || std::holds_alternative<Plane>(object.shape);
+
+// Whether the ray passes through the box within (0, maxDistance): slabs, as for a box shape.
+bool mayHit(const BoundingBox& box, const Ray& ray, double maxDistance) {
+    if (box.maximum.x >= kUnboundedExtent || box.minimum.x <= -kUnboundedExtent) return true;
+    double tNear = 0, tFar = maxDistance;
+    for (int axis = 0; axis < 3; ++axis) {
+        const double d = ray.direction[axis], o = ray.origin[axis];
+        if (d == 0) {
+            if (o < box.minimum[axis] || o > box.maximum[axis]) return false;
+            continue;
+        }
+        double t1 = (box.minimum[axis] - o) / d, t2 = (box.maximum[axis] - o) / d;
+        if (t1 > t2) std::swap(t1, t2);
+        tNear = std::max(tNear, t1);
+        tFar = std::min(tFar, t2);
+        if (tNear > tFar) return false;
+    }
+    return true;
 }
+
 }  // namespace
 
 bool Tracer::nearestHit(const Ray& ray, Hit& hit) const {
     double nearest = kInfinity;
-    for (const SceneObject& object : scene_.objects) {
-        if (!drawn(object)) continue;
-        if (auto found = povtrace::nearestHit(object, ray, kMinHitDistance, nearest)) {
+    for (const Drawn& drawn : drawn_) {
+        if (!mayHit(drawn.box, ray, nearest)) continue;
+        if (auto found = povtrace::nearestHit(*drawn.object, ray, kMinHitDistance, nearest)) {
             nearest = found->distance;
-            hit = {&object, found->distance, found->normal};
+            hit = {drawn.object, found->distance, found->normal};
         }
     }
     return hit.object != nullptr;
@@ -56,8 +83,9 @@ bool Tracer::inShadow(const glm::dvec3& point, const LightSource& light) const {
     const glm::dvec3 toLight = light.position - point;
     const double distance = glm::length(toLight);
     const Ray ray{point, toLight / distance};
-    for (const SceneObject& object : scene_.objects) {
-        if (drawn(object) && povtrace::nearestHit(object, ray, kShadowTolerance, distance)) return true;
+    for (const Drawn& drawn : drawn_) {
+        if (mayHit(drawn.box, ray, distance) && povtrace::nearestHit(*drawn.object, ray, kShadowTolerance, distance))
+            return true;
     }
     return false;
 }

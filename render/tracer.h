@@ -2,10 +2,13 @@
 // Follows one ray into the scene and returns the colour it brings back: the nearest surface, shaded by
 // its finish under each light that reaches it, or the background.
 
+#include "geometry/bounds.h"
 #include "geometry/ray.h"
 #include "scene/scene.h"
 
 #include <glm/vec4.hpp>
+
+#include <vector>
 
 namespace povtrace {
 
@@ -27,6 +30,12 @@ private:
     glm::dvec3 shade(const Ray& ray, const Hit& hit) const;
 
     const Scene& scene_;
+    // The objects drawn, each with its bounding box: a ray that misses the box skips the object.
+    struct Drawn {
+        const SceneObject* object;
+        BoundingBox box;
+    };
+    std::vector<Drawn> drawn_;
 };
 
 // The ray through image position (x, y), in pixels from the top-left corner of the picture.

@@ -42,7 +42,8 @@ struct SceneObject {
     bool noReflection = false;
     bool doubleIlluminate = false;
     bool hollow = false;
-    bool cutawayTextures = false;  // intersection and difference: the cut faces wear the children's textures
+    bool cutawayTextures = false;
+    bool uvMapping = false;  // uv_mapping: textures follow the surface's uv coordinates  // intersection and difference: the cut faces wear the children's textures
     ObjectPhotons photons;
     double radiosityImportance = -1.0;  // radiosity { importance F }; below 0: the global default
 };

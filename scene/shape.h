@@ -144,6 +144,8 @@ struct BicubicPatch {
     int uSteps = 0;
     int vSteps = 0;
     double accuracy = 0.01;
+    // uv_vectors: the texture coordinates of the four corners.
+    std::array<glm::dvec2, 4> uvCorners{glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1), glm::dvec2(0, 1)};
     std::array<glm::dvec3, 16> points{};
 };
 

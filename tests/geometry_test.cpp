@@ -259,3 +259,17 @@ TEST(Bounds, FollowPovRay) {
 
 }  // namespace
 }  // namespace povtrace
+
+namespace povtrace {
+namespace {
+
+TEST(Renderable, PrimitivesAndCsgButNotMeshesYet) {
+    EXPECT_TRUE(renderable(object(Box{})));
+    EXPECT_TRUE(renderable(csg(CsgKind::Difference, {object(Box{}), object(Sphere{})})));
+    EXPECT_FALSE(renderable(object(Mesh{})));
+    EXPECT_FALSE(renderable(csg(CsgKind::Union, {object(Box{}), object(Superellipsoid{})})));
+    EXPECT_TRUE(fullyIntersectable(object(Mesh{})));
+}
+
+}  // namespace
+}  // namespace povtrace
