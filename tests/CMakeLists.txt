@@ -37,7 +37,7 @@ add_bad_input_test(unreadable_include    "unreadable_include.pov:1:10: error: ca
 add_bad_input_test(error_in_include      "has_error.inc:3:55: error: .*included from .*include_with_error.pov:1:10" +I${BAD}/include_with_error.pov +Oout.png)
 add_bad_input_test(syntax_error          "syntax_error.pov:3:1: error: expected .*'}'.*light_source" +I${BAD}/syntax_error.pov +Oout.png)
 add_bad_input_test(undeclared_identifier "undeclared.pov:1:21: error: undeclared identifier 'Radius'" +I${BAD}/undeclared.pov +Oout.png)
-add_bad_input_test(unsupported_feature   "unsupported.pov:3:16: error: 'vturbulence' is not supported yet" +I${BAD}/unsupported.pov +Oout.png)
+add_bad_input_test(unsupported_feature   "unsupported.pov:3:16: error: 'pattern' is not supported yet" +I${BAD}/unsupported.pov +Oout.png)
 add_bad_input_test(bad_switch_value      "error: .*\\+Wabc"                                        +I${BAD}/syntax_error.pov +Wabc +Oout.png)
 add_bad_input_test(missing_ini           "error: .*no_such_settings.ini"                          ${BAD}/no_such_settings.ini +I${BAD}/syntax_error.pov +Oout.png)
 add_bad_input_test(unknown_output_format "error: .*\\+FZ"                                          +I${BAD}/syntax_error.pov +FZ +Oout.png)
