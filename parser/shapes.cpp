@@ -345,12 +345,12 @@ Shape Parser::parsePolynomialTerms() {
 
 namespace {
 
-bool acceptSpline(SplineKind& choice, Keyword keyword) {
+bool acceptSpline(OutlineSpline& choice, Keyword keyword) {
     switch (keyword) {
-    case Keyword::LinearSpline: choice = SplineKind::Linear; return true;
-    case Keyword::QuadraticSpline: choice = SplineKind::Quadratic; return true;
-    case Keyword::CubicSpline: choice = SplineKind::Cubic; return true;
-    case Keyword::BezierSpline: choice = SplineKind::Bezier; return true;
+    case Keyword::LinearSpline: choice = OutlineSpline::Linear; return true;
+    case Keyword::QuadraticSpline: choice = OutlineSpline::Quadratic; return true;
+    case Keyword::CubicSpline: choice = OutlineSpline::Cubic; return true;
+    case Keyword::BezierSpline: choice = OutlineSpline::Bezier; return true;
     default: return false;
     }
 }
@@ -378,21 +378,21 @@ Shape Parser::parsePrism() {
         prism.points.push_back(parseUvVector());
     }
     struct Minimum {
-        SplineKind spline;
+        OutlineSpline spline;
         int points;
         const char* message;
     };
     static constexpr Minimum minimums[] = {
-        {SplineKind::Linear, 3, "Prism with linear splines must have at least three points."},
-        {SplineKind::Quadratic, 5, "Prism with quadratic splines must have at least five points."},
-        {SplineKind::Cubic, 6, "Prism with cubic splines must have at least six points."},
+        {OutlineSpline::Linear, 3, "Prism with linear splines must have at least three points."},
+        {OutlineSpline::Quadratic, 5, "Prism with quadratic splines must have at least five points."},
+        {OutlineSpline::Cubic, 6, "Prism with cubic splines must have at least six points."},
     };
     for (const Minimum& minimum : minimums) {
         if (prism.spline == minimum.spline && count < minimum.points) throw SceneError(keyword.location, minimum.message);
     }
-    if (prism.spline == SplineKind::Bezier && count % 4 != 0)
+    if (prism.spline == OutlineSpline::Bezier && count % 4 != 0)
         throw SceneError(keyword.location, "Prism with Bezier splines must have four points per segment.");
-    if (prism.spline == SplineKind::Linear && prism.points.front() != prism.points.back()) {
+    if (prism.spline == OutlineSpline::Linear && prism.points.front() != prism.points.back()) {
         // Each closed loop ends where it began; a last loop left open is closed, as POV-Ray does.
         std::size_t start = 0;
         for (std::size_t i = 1; i < prism.points.size(); ++i) {
@@ -418,20 +418,20 @@ Shape Parser::parseLathe() {
         lathe.points.push_back(parseUvVector());
     }
     struct Minimum {
-        SplineKind spline;
+        OutlineSpline spline;
         int points;
         const char* message;
     };
     // POV-Ray 3.7's message for cubic lathes does say "Prism".
     static constexpr Minimum minimums[] = {
-        {SplineKind::Linear, 2, "Lathe with linear splines must have at least two points."},
-        {SplineKind::Quadratic, 3, "Lathe with quadratic splines must have at least three points."},
-        {SplineKind::Cubic, 4, "Prism with cubic splines must have at least four points."},
+        {OutlineSpline::Linear, 2, "Lathe with linear splines must have at least two points."},
+        {OutlineSpline::Quadratic, 3, "Lathe with quadratic splines must have at least three points."},
+        {OutlineSpline::Cubic, 4, "Prism with cubic splines must have at least four points."},
     };
     for (const Minimum& minimum : minimums) {
         if (lathe.spline == minimum.spline && count < minimum.points) throw SceneError(keyword.location, minimum.message);
     }
-    if (lathe.spline == SplineKind::Bezier && count % 4 != 0)
+    if (lathe.spline == OutlineSpline::Bezier && count % 4 != 0)
         throw SceneError(keyword.location, "Lathe with Bezier splines must have four points per segment.");
     return lathe;
 }

@@ -87,11 +87,11 @@ struct Polygon {
 };
 
 // The spline kinds of prism and lathe. Their meaning of the point list follows the manual.
-enum class SplineKind { Linear, Quadratic, Cubic, Bezier };
+enum class OutlineSpline { Linear, Quadratic, Cubic, Bezier };
 
 // An extruded outline in the x-z plane (points are <x, z>), from height1 to height2 along y.
 struct Prism {
-    SplineKind spline = SplineKind::Linear;
+    OutlineSpline spline = OutlineSpline::Linear;
     bool conicSweep = false;  // conic_sweep: scaled toward the origin; linear_sweep otherwise
     double height1 = 0.0;
     double height2 = 1.0;
@@ -102,7 +102,7 @@ struct Prism {
 
 // A curve of <radius, y> points turned about the y axis.
 struct Lathe {
-    SplineKind spline = SplineKind::Linear;
+    OutlineSpline spline = OutlineSpline::Linear;
     std::vector<glm::dvec2> points;
     bool sturm = false;
 };
