@@ -426,8 +426,8 @@ void Parser::invokeMacro(const Token& name, std::shared_ptr<const MacroDefinitio
         } else {
             arguments.push_back(std::make_shared<Symbol>(Symbol{parseRValue(), nullptr}));
         }
-        if (i + 1 < macro->parameters.size() && !peek().is(TokenKind::RightParen))
-            expect(TokenKind::Comma, "between macro arguments");
+        // The comma is optional, as POV-Ray's commas mostly are: `M(Object(...) -y, 0)` passes -y on.
+        if (i + 1 < macro->parameters.size()) accept(TokenKind::Comma);
     }
     Token close = take();
     if (close.is(TokenKind::Comma)) close = take();  // the first argument too many is the one to point at
