@@ -597,12 +597,7 @@ Value Parser::parseFunctionDeclaration() {
     // it is used, not here, since functions.inc declares many that a scene never calls.
     const auto skipUnmodelled = [&](const Token& block) {
         expect(TokenKind::LeftBrace, ("after '" + block.text + "'").c_str());
-        for (int depth = 1; depth > 0;) {
-            const Token token = take();
-            if (token.is(TokenKind::EndOfFile)) throw SceneError(block.location, "'" + block.text + "' block never ends");
-            if (token.is(TokenKind::LeftBrace)) ++depth;
-            if (token.is(TokenKind::RightBrace)) --depth;
-        }
+        skipToBlockEnd(block);
     };
     std::optional<Value> result;
     const Token& first = peek();

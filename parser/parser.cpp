@@ -499,12 +499,7 @@ void Parser::parseTexture(Texture& texture) {
             // A patterned texture (checker, tiles, a texture_map...): read to its end, not modelled yet.
             const Token keyword = take();
             notRendered(keyword.location, "texture " + keyword.text);
-            for (int depth = 1; depth > 0;) {
-                const Token next = take();
-                if (next.is(TokenKind::EndOfFile)) throw SceneError(keyword.location, "texture block never ends");
-                if (next.is(TokenKind::LeftBrace)) ++depth;
-                if (next.is(TokenKind::RightBrace)) --depth;
-            }
+            skipToBlockEnd(keyword);
             return;
         } else reject(take(), "'pigment', 'normal', 'finish' or '}'");
     }
@@ -546,12 +541,7 @@ void Parser::parsePigment(Pigment& pigment) {
         if (!token.is(TokenKind::Keyword)) reject(token, "a pigment item or '}'");
         // A pattern, a map, turbulence...: read to the pigment's end, reported once, not modelled yet.
         notRendered(token.location, "pigment " + token.text);
-        for (int depth = 1; depth > 0;) {
-            const Token next = take();
-            if (next.is(TokenKind::EndOfFile)) throw SceneError(keyword.location, "pigment block never ends");
-            if (next.is(TokenKind::LeftBrace)) ++depth;
-            if (next.is(TokenKind::RightBrace)) --depth;
-        }
+        skipToBlockEnd(keyword);
         return;
     }
 }
@@ -641,13 +631,17 @@ bool Parser::beginsFloat(const Token& token) const {
 void Parser::skipBlock(const Token& keyword) {
     // The block's contents are read, directives and all, but not modelled yet.
     expect(TokenKind::LeftBrace, ("after '" + keyword.text + "'").c_str());
+    skipToBlockEnd(keyword);
+    notRendered(keyword.location, keyword.text);
+}
+
+void Parser::skipToBlockEnd(const Token& opener) {
     for (int depth = 1; depth > 0;) {
         const Token token = take();
-        if (token.is(TokenKind::EndOfFile)) throw SceneError(keyword.location, "'" + keyword.text + "' block never ends");
+        if (token.is(TokenKind::EndOfFile)) throw SceneError(opener.location, "'" + opener.text + "' block never ends");
         if (token.is(TokenKind::LeftBrace)) ++depth;
         if (token.is(TokenKind::RightBrace)) --depth;
     }
-    notRendered(keyword.location, keyword.text);
 }
 
 void Parser::notRendered(SourceLocation where, const std::string& feature) {

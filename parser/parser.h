@@ -101,6 +101,8 @@ private:
     bool beginsFloat(const Token& token) const;
     // Reads a { } block that the scene model does not hold yet, running its directives.
     void skipBlock(const Token& keyword);
+    // Reads up to the '}' that closes the block `opener` began (its '{' already read).
+    void skipToBlockEnd(const Token& opener);
     // Says once per feature that the renderer does not draw it yet.
     void notRendered(SourceLocation where, const std::string& feature);
 
