@@ -34,6 +34,7 @@ set(POVTRACE_INCLUDE_DIR "/usr/share/povray-3.7/include" CACHE PATH "POV-Ray sta
 add_subdirectory(lexer)
 add_subdirectory(scene)
 add_subdirectory(geometry)
+add_subdirectory(texture)
 add_subdirectory(parser)
 add_subdirectory(image)
 add_subdirectory(render)

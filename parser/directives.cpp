@@ -466,8 +466,10 @@ void Parser::directiveDefault(const Token& directive) {
         if (token.is(Keyword::Texture)) parseTexture(defaultTexture_);
         else if (token.is(Keyword::Pigment)) parsePigment(defaultTexture_.pigment);
         else if (token.is(Keyword::Finish)) parseFinish(defaultTexture_.finish);
+        else if (token.is(Keyword::Normal))
+            parseNormal(defaultTexture_.normal.emplace(defaultTexture_.normal.value_or(Normal{})));
         else if (accept(TokenKind::RightBrace)) return;
-        else reject(take(), "'texture', 'pigment', 'finish' or '}' in " + directive.text);
+        else reject(take(), "'texture', 'pigment', 'normal', 'finish' or '}' in " + directive.text);
     }
 }
 

@@ -110,15 +110,6 @@ bool Parser::parseGeometryModifier(SceneObject& object) {
         notRendered(token.location, "object radiosity");
         return true;
     }
-    case Keyword::InteriorTexture: {
-        const Token token = peek();
-        if (!object.hasTexture) throw SceneError(token.location, "Interior texture requires an exterior texture.");
-        object.interiorTexture = defaultTexture_;
-        parseTexture(object.interiorTexture);
-        object.hasInteriorTexture = true;
-        notRendered(token.location, "interior_texture");
-        return true;
-    }
     default: return false;
     }
 }

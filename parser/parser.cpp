@@ -2,6 +2,7 @@
 
 #include "parser/array.h"
 #include "parser/lookup.h"
+#include "scene/texture_transform.h"
 
 #include "geometry/intersect.h"
 #include "geometry/shape_hits.h"
@@ -206,13 +207,18 @@ void Parser::addToScene(SceneObject object) {
     // insides; so does a union that is clipped, inverted or has an interior texture, which would look
     // different split up. (bounded_by only helps find the object: splitting drops it unseen.)
     auto* csg = std::get_if<Csg>(&object.shape);
-    const bool keepWhole = !object.clippedBy.empty() || object.inverse || object.hasInteriorTexture;
+    const bool keepWhole = !object.clippedBy.empty() || object.inverse || object.interiorTexture.has_value();
     if (!csg || csg->kind != CsgKind::Union || keepWhole) {
         scene_.objects.push_back(std::move(object));
         return;
     }
     for (SceneObject& child : csg->children) {
+        // The child's own appearance was given in the union's space; the union's, in the world's.
+        if (child.hasTexture) transformTexture(child.texture, object.transform);
+        if (child.interiorTexture) transformTexture(*child.interiorTexture, object.transform);
+        if (child.interior) transformInterior(*child.interior, object.transform);
         child.transform = child.transform.then(object.transform);
+        if (!child.interior && object.interior) child.interior = object.interior;
         if (!child.hasTexture && object.hasTexture) {
             child.texture = object.texture;
             child.hasTexture = true;
@@ -236,8 +242,13 @@ void Parser::parseStatement() {
         case Keyword::GlobalSettings: return parseGlobalSettings();
         case Keyword::Fog:
         case Keyword::Rainbow:
-        case Keyword::SkySphere:
-        case Keyword::Media: return skipBlock(take());
+        case Keyword::SkySphere: return skipBlock(take());
+        case Keyword::Media: {
+            Media media;
+            parseMedia(media);
+            scene_.atmosphere.push_back(std::move(media));
+            return;
+        }
         case Keyword::Default: {
             // `default { }` without '#': the old spelling of #default, still accepted.
             const Token keyword = take();
@@ -252,40 +263,17 @@ void Parser::parseStatement() {
 Value Parser::parseRValue() {
     const Token& next = peek();
     if (beginsObject(next)) return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseObject()}));
+    if (auto appearance = parseDeclaredAppearance()) return std::move(*appearance);
     if (next.is(TokenKind::Keyword)) {
         switch (next.keyword) {
         case Keyword::LightSource:
             return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseLightSource()}));
-        case Keyword::Texture: {
-            Texture texture = defaultTexture_;
-            parseTexture(texture);
-            // Further texture { } blocks make a layered texture, which is not modelled yet.
-            while (peekOperator().is(Keyword::Texture)) {
-                notRendered(peek().location, "layered textures");
-                Texture layer = defaultTexture_;
-                parseTexture(layer);
-            }
-            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{texture}));
-        }
-        case Keyword::Pigment: {
-            Pigment pigment = defaultTexture_.pigment;
-            parsePigment(pigment);
-            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{pigment}));
-        }
-        case Keyword::Finish: {
-            Finish finish = defaultTexture_.finish;
-            parseFinish(finish);
-            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{finish}));
-        }
         case Keyword::Transform: {
             take();
             return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseTransformBlock()}));
         }
         // Declarable things the model does not hold yet: read, reported, remembered by name.
-        case Keyword::ColorMap: case Keyword::ColourMap: case Keyword::PigmentMap: case Keyword::NormalMap:
-        case Keyword::TextureMap: case Keyword::SlopeMap: case Keyword::DensityMap: case Keyword::MaterialMap:
-        case Keyword::Normal: case Keyword::Interior: case Keyword::Material: case Keyword::Media:
-        case Keyword::Density: case Keyword::Fog: case Keyword::Rainbow: case Keyword::SkySphere: {
+        case Keyword::Fog: case Keyword::Rainbow: case Keyword::SkySphere: {
             const Token keyword = take();
             skipBlock(keyword);
             return Value(std::make_shared<const DeclaredThing>(DeclaredThing{UnmodelledThing{keyword.text}}));
@@ -447,7 +435,12 @@ Transform Parser::parseTransformBlock() {
 
 void Parser::parseObjectModifiers(SceneObject& object) {
     for (;;) {
-        if (parseTransformItem(object.transform)) continue;
+        Transform step;
+        if (parseTransformItem(step)) {
+            moveObject(object, step);
+            continue;
+        }
+        if (parseAppearanceModifier(object)) continue;
         const Token& token = peek();
         if (token.is(TokenKind::RightBrace)) {
             take();
@@ -455,9 +448,6 @@ void Parser::parseObjectModifiers(SceneObject& object) {
         }
         const Keyword item = token.kind == TokenKind::Keyword ? token.keyword : Keyword::None;
         switch (item) {
-        case Keyword::Pigment: parsePigment(object.texture.pigment); object.hasTexture = true; break;
-        case Keyword::Finish: parseFinish(object.texture.finish); object.hasTexture = true; break;
-        case Keyword::Texture: parseTexture(object.texture); object.hasTexture = true; break;
         case Keyword::NoShadow: take(); object.noShadow = true; notRendered(token.location, "no_shadow"); break;
         case Keyword::NoImage: take(); object.noImage = true; notRendered(token.location, "no_image"); break;
         case Keyword::NoReflection: take(); object.noReflection = true; break;
@@ -467,149 +457,9 @@ void Parser::parseObjectModifiers(SceneObject& object) {
             object.hollow = beginsFloat(peekOperator()) ? parseCondition() : true;
             break;
         }
-        case Keyword::Interior:
-        case Keyword::Normal:
-        case Keyword::Material: skipBlock(take()); break;
         default:
             // clipped_by, inverse, sturm, photons and the like (object_modifiers.cpp)
             if (!parseGeometryModifier(object)) reject(take(), "an object modifier or '}'");
-        }
-    }
-}
-
-void Parser::parseTexture(Texture& texture) {
-    take();
-    expect(TokenKind::LeftBrace, "after 'texture'");
-    if (peek().is(TokenKind::Identifier)) {
-        const Token name = take();
-        const Value value = parseIdentifierValue(name, false);  // Textures[Row][Col] as well
-        const Texture* base = declared<Texture>(value);
-        if (!base) throw SceneError(name.location, "'" + name.text + "' is a " + value.kindName() + ", not a texture");
-        texture = *base;
-    }
-    Transform transform;  // moves only patterns, which the model does not hold yet
-    for (;;) {
-        if (parseTransformItem(transform)) continue;
-        const Token& token = peek();
-        if (token.is(Keyword::Pigment)) parsePigment(texture.pigment);
-        else if (token.is(Keyword::Finish)) parseFinish(texture.finish);
-        else if (token.is(Keyword::Normal)) skipBlock(take());
-        else if (accept(TokenKind::RightBrace)) return;
-        else if (token.is(TokenKind::Keyword) && !beginsStatement(token.keyword)) {
-            // A patterned texture (checker, tiles, a texture_map...): read to its end, not modelled yet.
-            const Token keyword = take();
-            notRendered(keyword.location, "texture " + keyword.text);
-            skipToBlockEnd(keyword);
-            return;
-        } else reject(take(), "'pigment', 'normal', 'finish' or '}'");
-    }
-}
-
-void Parser::parsePigment(Pigment& pigment) {
-    const Token keyword = take();
-    expect(TokenKind::LeftBrace, "after 'pigment'");
-    bool named = false;
-    if (peek().is(TokenKind::Identifier)) {
-        // A declared pigment (Pigments[I] as well), or else the start of a colour expression.
-        Token name = take();
-        const Symbol* symbol = symbols_.lookup(name.text);
-        const bool isPigment = symbol && symbol->value &&
-                               (declared<Pigment>(*symbol->value) || symbol->value->kind() == Value::Kind::Array);
-        if (isPigment) {
-            const Value value = parseIdentifierValue(name, false);
-            if (const Pigment* base = declared<Pigment>(value)) {
-                pigment = *base;
-                named = true;
-            } else if (value.isNumeric()) {
-                pigment.color = value.asColor().toColor();
-                named = true;
-            } else {
-                throw SceneError(name.location, "'" + name.text + "' is a " + value.kindName() + ", not a pigment");
-            }
-        } else {
-            tokens_.unget(std::move(name));
-        }
-    }
-    const Token& first = peek();
-    const bool isColor = !first.is(TokenKind::Keyword) || beginsColor(first.keyword);
-    if (!named && !first.is(TokenKind::RightBrace) && isColor) pigment.color = parseColor();
-    Transform transform;  // a plain colour looks the same however it is moved
-    for (;;) {
-        if (parseTransformItem(transform)) continue;
-        const Token token = take();
-        if (token.is(TokenKind::RightBrace)) return;
-        if (!token.is(TokenKind::Keyword)) reject(token, "a pigment item or '}'");
-        // A pattern, a map, turbulence...: read to the pigment's end, reported once, not modelled yet.
-        notRendered(token.location, "pigment " + token.text);
-        skipToBlockEnd(keyword);
-        return;
-    }
-}
-
-void Parser::parseFinish(Finish& finish) {
-    take();
-    expect(TokenKind::LeftBrace, "after 'finish'");
-    if (peek().is(TokenKind::Identifier)) {
-        const Token name = take();
-        const Value value = parseIdentifierValue(name, false);  // Finishes[I] as well
-        const Finish* base = declared<Finish>(value);
-        if (!base) throw SceneError(name.location, "'" + name.text + "' is a " + value.kindName() + ", not a finish");
-        finish = *base;
-    }
-    for (;;) {
-        const Token token = take();
-        if (token.is(TokenKind::RightBrace)) return;
-        const Keyword item = token.kind == TokenKind::Keyword ? token.keyword : Keyword::None;
-        switch (item) {
-        case Keyword::Ambient: finish.ambient = parseColor().rgb; break;
-        case Keyword::Emission: finish.emission = parseColor().rgb; break;
-        case Keyword::Diffuse:
-            accept(Keyword::Albedo);
-            finish.diffuse = parseFloat();
-            if (peekOperator().is(TokenKind::Comma)) {
-                takeRaw();
-                finish.backsideDiffuse = parseFloat();
-            }
-            break;
-        case Keyword::Brilliance: finish.brilliance = parseFloat(); break;
-        case Keyword::Phong: accept(Keyword::Albedo); finish.phong = parseFloat(); break;
-        case Keyword::PhongSize: finish.phongSize = parseFloat(); break;
-        case Keyword::Specular: accept(Keyword::Albedo); finish.specular = parseFloat(); break;
-        case Keyword::Roughness: finish.roughness = parseFloat(); break;
-        case Keyword::Metallic: finish.metallic = beginsFloat(peekOperator()) ? parseFloat() : 1.0; break;
-        case Keyword::Crand: finish.crand = parseFloat(); break;
-        case Keyword::ConserveEnergy:
-            finish.conserveEnergy = beginsFloat(peekOperator()) ? parseCondition() : true;
-            break;
-        case Keyword::Reflection: parseReflection(finish.reflection); break;
-        case Keyword::ReflectionExponent: finish.reflection.exponent = parseFloat(); break;
-        case Keyword::Irid:
-        case Keyword::Subsurface: skipBlock(token); break;
-        default: reject(token, "a finish item or '}'");
-        }
-        if (item != Keyword::Ambient && item != Keyword::Diffuse) notRendered(token.location, "finish " + token.text);
-    }
-}
-
-// reflection F | reflection COLOR | reflection { [MIN,] MAX [fresnel B] [falloff F] [exponent F] [metallic F] }
-void Parser::parseReflection(Reflection& reflection) {
-    if (!peek().is(TokenKind::LeftBrace)) {
-        reflection.minimum = reflection.maximum = parseColor().rgb;
-        return;
-    }
-    take();
-    const glm::dvec3 first = parseColor().rgb;
-    reflection.minimum = reflection.maximum = first;
-    if (accept(TokenKind::Comma)) reflection.maximum = parseColor().rgb;
-    for (;;) {
-        const Token token = take();
-        if (token.is(TokenKind::RightBrace)) return;
-        switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
-        case Keyword::Fresnel: reflection.fresnel = beginsFloat(peekOperator()) ? parseCondition() : true; break;
-        case Keyword::Falloff: reflection.falloff = parseFloat(); break;
-        case Keyword::Exponent: reflection.exponent = parseFloat(); break;
-        case Keyword::Metallic: reflection.metallic = beginsFloat(peekOperator()) ? parseFloat() : 1.0; break;
-        default: reject(token, "a reflection item or '}'");
         }
     }
 }

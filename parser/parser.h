@@ -94,10 +94,6 @@ private:
     // token is none of them.
     bool parseTransformItem(Transform& transform);
     Transform parseTransformBlock();
-    void parseTexture(Texture& texture);
-    void parsePigment(Pigment& pigment);
-    void parseFinish(Finish& finish);
-    void parseReflection(Reflection& reflection);
     bool beginsFloat(const Token& token) const;
     // Reads a { } block that the scene model does not hold yet, running its directives.
     void skipBlock(const Token& keyword);
@@ -149,6 +145,59 @@ private:
     glm::dvec2 parseUvVector();
     int parseCount(const char* what);
     bool parseOptionalSwitch();
+
+    // ---- Appearance (textures.cpp): pigment, normal, finish, texture, interior, media, material, maps
+    // Where a pattern stands decides which keywords it takes.
+    enum class PatternContext { Pigment, Normal, Texture, Density };
+    void parsePigment(Pigment& pigment);  // pigment { ... }, changing `pigment`
+    void parsePigmentBody(Pigment& pigment, PatternContext context);
+    void parsePigmentList(Pigment& pigment, int count, PatternContext context);
+    void parseDensity(Pigment& density);  // density { ... }
+    void parseNormal(Normal& normal);
+    void parseNormalBody(Normal& normal);
+    void parseFinish(Finish& finish);
+    void parseReflection(Reflection& reflection);
+    void parseIridescence(Finish& finish);
+    void parseSubsurface(Finish& finish);
+    void parseTexture(Texture& texture);  // texture { ... }, replacing `texture`
+    Texture parseTextureBody();
+    Texture parseLayeredTextures();       // texture { } texture { } ...: one texture of layers
+    void parseTextureTransforms(Texture& texture);
+    Texture parseTiles();
+    Texture parseMaterialMap();
+    void parseInterior(Interior& interior);
+    void parseMedia(Media& media);
+    void parseMaterial(Material& material);
+    // PATTERN_TYPE: -1 if the next token starts no pattern, -2 if it starts a colour, otherwise how many
+    // list entries may follow (0 for patterns that take no list).
+    int parsePatternKind(Pattern& pattern, PatternContext context, Normal* normal = nullptr);
+    void parseSlopePattern(Pattern& pattern);
+    // Normals alone take accuracy and bump_size: `normal` is the one being read, if any.
+    bool parsePatternModifier(Pattern& pattern, Normal* normal = nullptr);
+    void checkPattern(const Pattern& pattern, SourceLocation where, bool hasMap);
+    void checkMapKeyword(const Token& token, const Pattern& pattern, PatternContext context);
+    void parseWarp(WarpChain& chain);
+    void parseImageFile(ImageMap& image);
+    void parseImageMapBlock(ImageMap& image, const Token& keyword, double* bumpSize);
+    ColorMap parseColorMap();
+    SlopeMap parseSlopeMap();
+    PigmentMap parsePigmentMap(PatternKind owner = PatternKind::None);
+    DensityMap parseDensityMap(PatternKind owner = PatternKind::None);
+    NormalMap parseNormalMap(PatternKind owner = PatternKind::None);
+    TextureMap parseTextureMap(PatternKind owner = PatternKind::None);
+    template <typename Map, typename Item, typename ReadItem>
+    Map parseBlendMap(const char* what, PatternKind owner, ReadItem readItem);
+    // Texture, pigment, normal, finish, interior, interior_texture or material on an object.
+    bool parseAppearanceModifier(SceneObject& object);
+    // A transformation of an object, which moves the appearance given so far along with it.
+    void moveObject(SceneObject& object, const Transform& step);
+    std::optional<Value> parseDeclaredAppearance();  // #declare X = pigment { } and the like
+    // The identifier at the next token if it names a T (an array element is checked once subscripted).
+    template <typename T>
+    std::optional<T> acceptDeclared(const char* what);
+    bool nextIsFloat();       // a float expression starts here (an identifier only if it names a float)
+    bool nextIsExpression();  // a float, vector or colour expression starts here
+    void addLayer(Texture& base, Texture layer, SourceLocation where);
 
     // ---- Directives (directives.cpp)
     void executeDirective();

@@ -5,4 +5,4 @@ add_library(povtrace_render STATIC
   renderer.cpp
 )
 target_include_directories(povtrace_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(povtrace_render PUBLIC povtrace_scene povtrace_geometry povtrace_image TBB::tbb)
+target_link_libraries(povtrace_render PUBLIC povtrace_scene povtrace_geometry povtrace_texture povtrace_image TBB::tbb)

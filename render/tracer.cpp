@@ -1,6 +1,8 @@
 #include "render/tracer.h"
 
 #include "geometry/intersect.h"
+#include "render/gamma.h"
+#include "texture/pigment_color.h"
 
 #include <glm/geometric.hpp>
 
@@ -42,6 +44,9 @@ Tracer::Tracer(const Scene& scene) : scene_(scene) {
         const glm::dvec3 margin = 1e-5 * (glm::abs(box.minimum) + glm::abs(box.maximum)) + 1e-9;
         drawn_.push_back({&object, {box.minimum - margin, box.maximum + margin}});
     }
+    const GammaPolicy gamma = gammaPolicy(scene);
+    lookup_.gammaHandling = gamma.enabled;
+    lookup_.workingGamma = gamma.workingGamma;
 }
 
 namespace {
@@ -91,9 +96,9 @@ bool Tracer::inShadow(const glm::dvec3& point, const LightSource& light) const {
 }
 
 glm::dvec3 Tracer::shade(const Ray& ray, const Hit& hit) const {
-    const Texture& texture = hit.object->texture;
-    const glm::dvec3 pigment = texture.pigment.color.rgb;
+    const Texture& texture = hit.object->texture.top();
     const glm::dvec3 point = ray.at(hit.distance);
+    const glm::dvec3 pigment = pigmentColor(texture.pigment, point, lookup_).rgb;
     // Light falls on the side of the surface the ray came from.
     glm::dvec3 normal = hit.normal;
     if (glm::dot(normal, ray.direction) > 0) normal = -normal;

@@ -5,6 +5,7 @@
 #include "geometry/bounds.h"
 #include "geometry/ray.h"
 #include "scene/scene.h"
+#include "texture/lookup_settings.h"
 
 #include <glm/vec4.hpp>
 
@@ -36,6 +37,7 @@ private:
         BoundingBox box;
     };
     std::vector<Drawn> drawn_;
+    LookupSettings lookup_;  // the scene's gamma, for looking images up
 };
 
 // The ray through image position (x, y), in pixels from the top-left corner of the picture.

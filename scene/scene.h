@@ -3,6 +3,7 @@
 
 #include "scene/camera.h"
 #include "scene/color.h"
+#include "scene/interior.h"
 #include "scene/light.h"
 #include "scene/shape.h"
 #include "scene/texture.h"
@@ -25,25 +26,25 @@ struct ObjectPhotons {
 
 struct SceneObject {
     Shape shape;
-    Texture texture;
+    Texture texture;  // in world space: transformations of the object have moved it along
     Transform transform;  // object space to world space
     bool hasTexture = false;  // false: the object takes its parent's texture, or #default's
     // interior_texture: how the inside of the surface looks (needs the outside texture given too).
-    bool hasInteriorTexture = false;
-    Texture interiorTexture;
+    std::optional<Texture> interiorTexture;
     // clipped_by: only the parts of the surface inside every one of these are kept. bounded_by: the
     // object lies within these (a hint that may cut it where it does not). Both are in the object's
     // own space, placed by its transformation like the shape.
     std::vector<SceneObject> clippedBy;
     std::vector<SceneObject> boundedBy;
     bool inverse = false;  // inside and outside swapped
+    std::optional<Interior> interior;
     bool noShadow = false;
     bool noImage = false;
     bool noReflection = false;
     bool doubleIlluminate = false;
     bool hollow = false;
-    bool cutawayTextures = false;
-    bool uvMapping = false;  // uv_mapping: textures follow the surface's uv coordinates  // intersection and difference: the cut faces wear the children's textures
+    bool cutawayTextures = false;  // intersection and difference: the cut faces wear the children's textures
+    bool uvMapping = false;  // uv_mapping: textures follow the surface's uv coordinates
     ObjectPhotons photons;
     double radiosityImportance = -1.0;  // radiosity { importance F }; below 0: the global default
 };
@@ -61,6 +62,7 @@ struct Scene {
     std::vector<LightSource> lights;
     std::vector<SceneObject> objects;
     Color background;  // black, fully opaque
+    std::vector<Media> atmosphere;  // media { } outside any object
     GlobalSettings globals;
     // The language version in effect at the end of parsing: #version, or 3.62 when the scene never says.
     double languageVersion = 3.62;

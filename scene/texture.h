@@ -1,44 +1,43 @@
 #pragma once
-// Surface appearance: what colour a point is (pigment) and how it answers light (finish).
-// Defaults are POV-Ray 3.7's.
+// Surface appearance. A plain texture is a pigment (what colour), a normal (how the surface seems to
+// bend) and a finish (how it answers light). A patterned texture picks, by a pattern's value, from a
+// texture map; tiles and material_map are patterned textures too. Several texture { } in a row are
+// layers, each drawn over the ones before.
 
-#include "scene/color.h"
+#include "scene/blend_map.h"
+#include "scene/finish.h"
+#include "scene/normal.h"
+#include "scene/pattern.h"
+#include "scene/pigment.h"
+
+#include <memory>
+#include <optional>
+#include <vector>
 
 namespace povtrace {
 
-struct Pigment {
-    Color color{glm::dvec3(0.0)};  // POV-Ray's default pigment is black
-};
+struct Texture;
 
-// Reflection as the finish's reflection { } block gives it; `reflection 0.3` is min = max = 0.3.
-struct Reflection {
-    glm::dvec3 minimum{0.0};
-    glm::dvec3 maximum{0.0};
-    double falloff = 1.0;
-    double exponent = 1.0;
-    double metallic = 0.0;
-    bool fresnel = false;
-};
-
-struct Finish {
-    glm::dvec3 ambient{0.1};
-    glm::dvec3 emission{0.0};
-    double diffuse = 0.6;
-    double backsideDiffuse = 0.0;  // `diffuse A, B`: B lights the side facing away
-    double brilliance = 1.0;
-    double phong = 0.0;
-    double phongSize = 40.0;
-    double specular = 0.0;
-    double roughness = 0.05;
-    double metallic = 0.0;
-    double crand = 0.0;
-    bool conserveEnergy = false;
-    Reflection reflection;
+// texture_map { [V TEXTURE_BODY] ... }, a list after checker and the like, tiles (entry 1 the first
+// tile, entry 0 tile2, as in POV-Ray), or material_map's textures at 0, 1, 2...
+struct TextureMap {
+    std::vector<BlendMapEntry<std::shared_ptr<const Texture>>> entries;
 };
 
 struct Texture {
+    // Plain, or the pattern of a patterned texture.
+    Pattern pattern = makePattern(PatternKind::Plain);
     Pigment pigment;
+    std::optional<Normal> normal;  // none: the surface's own normal
     Finish finish;
+    TextureMap map;  // patterned textures
+    // Layers drawn over this one, lowest first.
+    std::vector<Texture> layersAbove;
+
+    bool isPlain() const { return pattern.kind == PatternKind::Plain; }
+    // The layer drawn on top: the one that pigment { }, normal { } and finish { } after it change.
+    Texture& top() { return layersAbove.empty() ? *this : layersAbove.back(); }
+    const Texture& top() const { return layersAbove.empty() ? *this : layersAbove.back(); }
 };
 
 }  // namespace povtrace

@@ -1,0 +1,18 @@
+#pragma once
+// material { [texture ...] [interior_texture ...] [interior { }] }: an object's appearance, outside and in,
+// declared as one.
+
+#include "scene/interior.h"
+#include "scene/texture.h"
+
+#include <optional>
+
+namespace povtrace {
+
+struct Material {
+    std::optional<Texture> texture;
+    std::optional<Texture> interiorTexture;
+    std::optional<Interior> interior;
+};
+
+}  // namespace povtrace

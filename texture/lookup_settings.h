@@ -1,0 +1,13 @@
+#pragma once
+// What looking a texture up needs to know of the scene beyond the texture itself.
+
+namespace povtrace {
+
+struct LookupSettings {
+    // The scene's gamma handling (render/gamma.h): with it on, an image's values are decoded to linear
+    // light and re-encoded for the working gamma; with it off they are used as the file has them.
+    bool gammaHandling = true;
+    double workingGamma = 1.0;
+};
+
+}  // namespace povtrace
