@@ -262,10 +262,9 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
         return 0;
     case Keyword::Slope: parseSlopePattern(pattern); return 0;
     case Keyword::Function:
-        // A user function's body: the functions of the scene language are read by their own parser;
-        // until the pattern can call one, its text is read and the pattern kept as a function pattern.
         pattern.kind = PatternKind::Function;
-        skipBlock(token);
+        tokens_.unget(Token(token));
+        pattern.function = parseFloatFunction();
         return 0;
     case Keyword::PigmentPattern: {
         expect(TokenKind::LeftBrace, "after 'pigment_pattern'");

@@ -2,7 +2,6 @@
 // The camera as POV-Ray 3.7 leaves it after parsing: a location and three spanning vectors.
 // A primary ray leaves `location` along direction + x*right + y*up for x, y in [-0.5, 0.5].
 
-
 #include <glm/vec3.hpp>
 
 #include <memory>

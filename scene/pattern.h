@@ -17,6 +17,7 @@
 
 namespace povtrace {
 
+class Function;
 struct Pigment;
 struct SceneObject;
 
@@ -101,6 +102,7 @@ struct Pattern {
     ImageMap image;                     // image_map, bump_map, image_pattern, material_map
     std::string densityFile;            // density_file df3 "name"
     int densityInterpolation = 0;       // interpolate N, for density_file
+    std::shared_ptr<const Function> function;    // function { }
     std::shared_ptr<const Pigment> pigment;      // pigment_pattern { }
     std::shared_ptr<const SceneObject> object;   // object { } pattern
 
