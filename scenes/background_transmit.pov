@@ -1,0 +1,19 @@
+// ASE's file without a #version of its own (colors.inc sets one only while it is read), so 3.7
+// rules apply: without an alpha channel, a background with transmit 1 shows black (POV-Ray 3.7
+// scales the background colour by 1 - transmit), where under #version 3.6 it shows white.
+// reference: --tolerance 0.0045 --max-fraction 0.0002
+#include "colors.inc"
+
+global_settings {assumed_gamma 1 max_trace_level 6}
+background {color White transmit 1.0}
+camera {orthographic angle 0
+  right -8.00*x up 6.00*y
+  direction 50.00*z
+  location <0,0,50.00> look_at <0,0,0>}
+light_source {<  2.00,   3.00,  40.00> color White}
+#declare atom = finish {ambient 0.2 diffuse 0.7}
+sphere {< 2.00,  1.00,  0.00>, 1.00 pigment {color rgb <1.00, 0.05, 0.05>} finish {atom}}
+sphere {<-2.00,  1.00,  0.00>, 0.70 pigment {color rgb <0.56, 0.56, 0.56>} finish {atom}}
+sphere {< 0.00, -1.50,  1.00>, 1.20 pigment {color rgb <0.19, 0.31, 0.97>} finish {atom}}
+cylinder {< 2.00,  1.00,  0.00>, < 0.00, -1.50,  1.00>, 0.15 pigment {color rgb <0.8, 0.8, 0.8>} finish {atom}}
+cylinder {<-2.00,  1.00,  0.00>, < 0.00, -1.50,  1.00>, 0.15 pigment {color rgb <0.8, 0.8, 0.8>} finish {atom}}
