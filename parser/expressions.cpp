@@ -458,6 +458,8 @@ ColorValue Parser::parseColorBody() {
         default: break;
         }
         if (components > 0) {
+            // A second rgb... starts the next colour: `checker rgb 1 rgb 0.5` is two (found by experiment).
+            if (any) break;
             take();
             const VectorValue v = parseExpression().asVector(components);
             for (int i = 0; i < 3; ++i) color.channels[i] = v[i];

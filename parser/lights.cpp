@@ -127,7 +127,14 @@ LightSource Parser::parseLightSource() {
         }
         default: reject(token, "a light_source item or '}'");
         }
-        notRendered(token.location, "light_source " + token.text);
+        // The renderer draws the rest; POV-Ray's jitter is random, so it cannot be matched.
+        switch (token.keyword) {
+        case Keyword::Jitter: case Keyword::AreaIllumination: case Keyword::ProjectedThrough:
+        case Keyword::Photons:
+            notRendered(token.location, "light_source " + token.text);
+            break;
+        default: break;
+        }
     }
     if (light.area.circular && light.hasAreaLight && (light.area.size1 <= 1 || light.area.size2 <= 1))
         throw SceneError(end, "a circular area light must have more than 1 point per axis");

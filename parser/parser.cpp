@@ -237,7 +237,13 @@ void Parser::parseStatement() {
     if (token.is(TokenKind::Keyword)) {
         switch (token.keyword) {
         case Keyword::Camera: return parseCamera();
-        case Keyword::LightSource: scene_.lights.push_back(parseLightSource()); return;
+        case Keyword::LightSource: {
+            LightSource light = parseLightSource();
+            // The object a light looks like is drawn where the light is, casting no shadow.
+            if (light.looksLike) addToScene(*light.looksLike);
+            scene_.lights.push_back(std::move(light));
+            return;
+        }
         case Keyword::Background: return parseBackground();
         case Keyword::GlobalSettings: return parseGlobalSettings();
         case Keyword::Fog:
@@ -448,10 +454,10 @@ void Parser::parseObjectModifiers(SceneObject& object) {
         }
         const Keyword item = token.kind == TokenKind::Keyword ? token.keyword : Keyword::None;
         switch (item) {
-        case Keyword::NoShadow: take(); object.noShadow = true; notRendered(token.location, "no_shadow"); break;
-        case Keyword::NoImage: take(); object.noImage = true; notRendered(token.location, "no_image"); break;
+        case Keyword::NoShadow: take(); object.noShadow = true; break;
+        case Keyword::NoImage: take(); object.noImage = true; break;
         case Keyword::NoReflection: take(); object.noReflection = true; break;
-        case Keyword::DoubleIlluminate: take(); object.doubleIlluminate = true; notRendered(token.location, "double_illuminate"); break;
+        case Keyword::DoubleIlluminate: take(); object.doubleIlluminate = true; break;
         case Keyword::Hollow: {
             take();
             object.hollow = beginsFloat(peekOperator()) ? parseCondition() : true;

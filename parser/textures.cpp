@@ -8,12 +8,14 @@
 #include "image/image_io.h"
 #include "parser/array.h"
 #include "scene/texture_transform.h"
+#include "texture/pattern_value.h"
 #include "texture/pigment_color.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 namespace povtrace {
 
@@ -1095,15 +1097,18 @@ void Parser::parseFinish(Finish& finish) {
     take();
     expect(TokenKind::LeftBrace, "after 'finish'");
     if (auto declared = acceptDeclared<Finish>("finish")) finish = std::move(*declared);  // Finishes[I] as well
+    // `albedo` asks for the value as total rather than peak reflectance: POV-Ray rescales it once the
+    // block is read, by the brilliance, phong_size and roughness in effect then.
+    bool diffuseAlbedo = false, phongAlbedo = false, specularAlbedo = false;
     for (;;) {
         const Token token = take();
-        if (token.is(TokenKind::RightBrace)) return;
+        if (token.is(TokenKind::RightBrace)) break;
         const Keyword item = token.kind == TokenKind::Keyword ? token.keyword : Keyword::None;
         switch (item) {
         case Keyword::Ambient: finish.ambient = parseColor().rgb; break;
         case Keyword::Emission: finish.emission = parseColor().rgb; break;
         case Keyword::Diffuse:
-            accept(Keyword::Albedo);
+            diffuseAlbedo = accept(Keyword::Albedo) || diffuseAlbedo;
             finish.diffuse = parseFloat();
             if (peekOperator().is(TokenKind::Comma)) {
                 takeRaw();
@@ -1111,19 +1116,25 @@ void Parser::parseFinish(Finish& finish) {
             }
             break;
         case Keyword::Brilliance: finish.brilliance = parseFloat(); break;
-        case Keyword::Phong: accept(Keyword::Albedo); finish.phong = parseFloat(); break;
+        case Keyword::Phong: phongAlbedo = accept(Keyword::Albedo) || phongAlbedo; finish.phong = parseFloat(); break;
         case Keyword::PhongSize: finish.phongSize = parseFloat(); break;
-        case Keyword::Specular: accept(Keyword::Albedo); finish.specular = parseFloat(); break;
-        case Keyword::Roughness: finish.roughness = parseFloat(); break;
+        case Keyword::Specular:
+            specularAlbedo = accept(Keyword::Albedo) || specularAlbedo;
+            finish.specular = parseFloat();
+            break;
+        case Keyword::Roughness:
+            finish.roughness = parseFloat();
+            if (finish.roughness == 0.0) warn(token.location, "Zero roughness used.");
+            break;
         case Keyword::Metallic: finish.metallic = beginsFloat(peekOperator()) ? parseFloat() : 1.0; break;
-        case Keyword::Crand: finish.crand = parseFloat(); break;
+        case Keyword::Crand: finish.crand = parseFloat(); notRendered(token.location, "finish crand"); break;
         case Keyword::ConserveEnergy:
             finish.conserveEnergy = beginsFloat(peekOperator()) ? parseCondition() : true;
             break;
         case Keyword::Reflection: parseReflection(finish.reflection); break;
         case Keyword::ReflectionExponent: finish.reflection.exponent = parseFloat(); break;
-        case Keyword::Irid: parseIridescence(finish); break;
-        case Keyword::Subsurface: parseSubsurface(finish); break;
+        case Keyword::Irid: parseIridescence(finish); notRendered(token.location, "finish irid"); break;
+        case Keyword::Subsurface: parseSubsurface(finish); notRendered(token.location, "finish subsurface"); break;
         case Keyword::Ior:
             finish.legacyIor = parseFloat();
             warn(token.location, "index of refraction value should be specified in 'interior { }'");
@@ -1139,25 +1150,41 @@ void Parser::parseFinish(Finish& finish) {
             break;
         default: reject(token, "a finish item or '}'");
         }
-        if (item != Keyword::Ambient && item != Keyword::Diffuse) notRendered(token.location, "finish " + token.text);
+    }
+    if (diffuseAlbedo) {
+        finish.diffuse *= (finish.brilliance + 1.0) / 2.0;
+        finish.backsideDiffuse *= (finish.brilliance + 1.0) / 2.0;
+    }
+    if (phongAlbedo) finish.phong *= (finish.phongSize + 1.0) / 2.0;
+    if (specularAlbedo) {
+        const double exponent = finish.roughness != 0.0 ? 1.0 / finish.roughness : 0.0;
+        finish.specular *= (exponent + 2.0) / (4.0 * (2.0 - std::pow(2.0, -exponent / 2.0)));
     }
 }
 
-// reflection F | reflection COLOR | reflection { [MIN,] MAX [fresnel B] [falloff F] [exponent F] [metallic F] }
+// reflection COLOR | reflection { MIN [,] [MAX] [fresnel B] [falloff F] [exponent F] [metallic F] }
 void Parser::parseReflection(Reflection& reflection) {
     if (!peek().is(TokenKind::LeftBrace)) {
+        // The old form is plain: it also turns fresnel off and the falloff back to 1.
         reflection.minimum = reflection.maximum = parseColor().rgb;
+        reflection.falloff = 1.0;
+        reflection.fresnel = false;
         return;
     }
     take();
-    const glm::dvec3 first = parseColor().rgb;
-    reflection.minimum = reflection.maximum = first;
-    if (accept(TokenKind::Comma)) reflection.maximum = parseColor().rgb;
+    reflection.minimum = parseColor().rgb;
+    if (peekOperator().is(TokenKind::Comma)) takeRaw();
+    const bool hasMaximum = nextIsExpression();
+    reflection.maximum = hasMaximum ? parseColor().rgb : reflection.minimum;
     for (;;) {
         const Token token = take();
         if (token.is(TokenKind::RightBrace)) return;
         switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
-        case Keyword::Fresnel: reflection.fresnel = beginsFloat(peekOperator()) ? parseCondition() : true; break;
+        case Keyword::Fresnel:
+            reflection.fresnel = beginsFloat(peekOperator()) ? parseCondition() : true;
+            // Fresnel with one colour reflects from nothing head-on up to that colour at grazing angles.
+            if (!hasMaximum && reflection.fresnel) reflection.minimum = glm::dvec3(0.0);
+            break;
         case Keyword::Falloff: reflection.falloff = parseFloat(); break;
         case Keyword::Exponent: reflection.exponent = parseFloat(); break;
         case Keyword::Metallic: reflection.metallic = beginsFloat(peekOperator()) ? parseFloat() : 1.0; break;
@@ -1207,7 +1234,6 @@ Texture Parser::parseLayeredTextures() {
     Texture texture;
     parseTexture(texture);
     while (peekOperator().is(Keyword::Texture)) {
-        notRendered(peek().location, "layered textures");
         const SourceLocation where = peek().location;
         Texture layer;
         parseTexture(layer);
@@ -1314,7 +1340,7 @@ Texture Parser::parseTextureBody() {
     checkPattern(patterned.pattern, start, !patterned.map.entries.empty() || listed);
     if (patterned.map.entries.empty() && !listed && patterned.pattern.kind != PatternKind::UvMapping)
         throw SceneError(start, "patterned texture must have texture_map");
-    notRendered(start, "patterned textures");
+    if (std::string part = unevaluatedPart(patterned.pattern); !part.empty()) notRendered(start, "texture " + part);
     return patterned;
 }
 
@@ -1392,12 +1418,18 @@ void Parser::parseInterior(Interior& interior) {
         if (token.is(TokenKind::RightBrace)) break;
         switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
         case Keyword::Ior: interior.ior = parseFloat(); break;
-        case Keyword::Dispersion: interior.dispersion = parseFloat(); break;
+        case Keyword::Dispersion:
+            interior.dispersion = parseFloat();
+            notRendered(token.location, "dispersion");
+            break;
         case Keyword::DispersionSamples:
             interior.dispersionSamples = int(parseFloat());
             if (interior.dispersionSamples < 2) throw SceneError(token.location, "dispersion samples minimum is 2");
             break;
-        case Keyword::Caustics: interior.caustics = parseFloat(); break;
+        case Keyword::Caustics:
+            interior.caustics = parseFloat();
+            notRendered(token.location, "caustics");
+            break;
         case Keyword::FadeColor: case Keyword::FadeColour: interior.fadeColor = parseColor().rgb; break;
         case Keyword::FadeDistance: interior.fadeDistance = parseFloat(); break;
         case Keyword::FadePower: interior.fadePower = parseFloat(); break;
@@ -1416,7 +1448,6 @@ void Parser::parseInterior(Interior& interior) {
         default: reject(token, "an interior item or '}'");
         }
     }
-    notRendered(keyword.location, "interior");
 }
 
 // media { [IDENTIFIER] [method N] [intervals N] [samples MIN [, MAX]] [confidence F] [variance F]
@@ -1572,7 +1603,6 @@ bool Parser::parseAppearanceModifier(SceneObject& object) {
         Texture texture;
         parseTexture(texture);
         if (object.hasTexture) {
-            notRendered(where, "layered textures");
             addLayer(object.texture, std::move(texture), where);
         } else {
             object.texture = std::move(texture);
@@ -1601,7 +1631,6 @@ bool Parser::parseAppearanceModifier(SceneObject& object) {
         expect(TokenKind::RightBrace, "to close the interior_texture");
         if (object.interiorTexture) addLayer(*object.interiorTexture, std::move(texture), keyword.location);
         else object.interiorTexture = std::move(texture);
-        notRendered(keyword.location, "interior_texture");
         return true;
     }
     case Keyword::Material: {

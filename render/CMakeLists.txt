@@ -1,4 +1,7 @@
 add_library(povtrace_render STATIC
+  appearance.cpp
+  finish_terms.cpp
+  light_ray.cpp
   tracer.cpp
   gamma.cpp
   jitter.cpp

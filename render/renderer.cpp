@@ -64,7 +64,7 @@ private:
 class BlockRenderer {
 public:
     BlockRenderer(const Scene& scene, const RenderSettings& settings, GammaPolicy gamma)
-        : scene_(scene), tracer_(scene), settings_(settings), gamma_(gamma) {}
+        : scene_(scene), tracer_(scene, settings.outputAlpha), settings_(settings), gamma_(gamma) {}
 
     // Renders `block` into `out` (working-space samples, one per pixel of the picture).
     void render(const Block& block, std::vector<Sample>& out) const {

@@ -1,7 +1,11 @@
 #include "render/tracer.h"
 
 #include "geometry/intersect.h"
+#include "render/finish_terms.h"
 #include "render/gamma.h"
+#include "render/light_ray.h"
+#include "texture/blend_search.h"
+#include "texture/pattern_value.h"
 #include "texture/pigment_color.h"
 
 #include <glm/geometric.hpp>
@@ -13,11 +17,49 @@
 namespace povtrace {
 
 namespace {
-// Hits closer than this to a ray's origin are the surface the ray left, not a new one.
-constexpr double kMinHitDistance = 1e-6;
-// Shadow rays start this far along, so that a surface does not shadow itself through rounding.
+// POV-Ray's tolerances. Hits closer than kMinHitDistance to a ray's origin are the surface the ray
+// left (MIN_ISECT_DEPTH); shadow rays ignore hits within kShadowTolerance of either end.
+constexpr double kMinHitDistance = 1e-4;
 constexpr double kShadowTolerance = 1e-3;
+constexpr double kEpsilon = 1e-10;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+bool isBlack(const glm::dvec3& c) {
+    return std::fabs(c.r) < kEpsilon && std::fabs(c.g) < kEpsilon && std::fabs(c.b) < kEpsilon;
+}
+
+double brightest(const glm::dvec3& c) { return std::max({c.r, c.g, c.b}); }
+
+// The layers of a texture as POV-Ray lists them: the one drawn on top first.
+std::vector<const Texture*> layersTopFirst(const Texture& texture) {
+    std::vector<const Texture*> layers;
+    layers.reserve(texture.layersAbove.size() + 1);
+    for (auto it = texture.layersAbove.rbegin(); it != texture.layersAbove.rend(); ++it) layers.push_back(&*it);
+    layers.push_back(&texture);
+    return layers;
+}
+
+// The two textures of a patterned texture's map around the pattern's value at `point`, and the
+// weight of the first; sets `local` to the point in the pattern's space, where the entries are looked up.
+struct TextureBlend {
+    const Texture* previous = nullptr;
+    const Texture* current = nullptr;
+    double currentWeight = 1.0;
+};
+TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, glm::dvec3& local) {
+    local = patternPoint(texture.pattern, point);
+    const auto& entries = texture.map.entries;
+    TextureBlend blend;
+    if (entries.empty()) return blend;
+    const double value = patternValue(texture.pattern, local);
+    const auto neighbours = blendNeighbours(entries, value);
+    blend.current = entries[neighbours.second].item.get();
+    if (neighbours.first != neighbours.second) {
+        blend.previous = entries[neighbours.first].item.get();
+        blend.currentWeight = blendFraction(entries, neighbours, value);
+    }
+    return blend;
+}
 }  // namespace
 
 Ray primaryRay(const Camera& camera, double x, double y, int width, int height) {
@@ -34,7 +76,26 @@ Ray primaryRay(const Camera& camera, double x, double y, int width, int height) 
     return {camera.location, glm::normalize(camera.direction + sx * camera.right + sy * camera.up)};
 }
 
-Tracer::Tracer(const Scene& scene) : scene_(scene) {
+
+bool Tracer::Interiors::contains(const Interior* interior) const {
+    return std::find(items_.data(), items_.data() + count_, interior) != items_.data() + count_;
+}
+
+void Tracer::Interiors::enter(const Interior* interior) {
+    if (count_ < int(items_.size())) items_[count_++] = interior;
+}
+
+bool Tracer::Interiors::leave(const Interior* interior) {
+    const Interior** end = items_.data() + count_;
+    const Interior** found = std::find(items_.data(), end, interior);
+    if (found == end) return false;
+    std::copy(found + 1, end, found);
+    --count_;
+    return true;
+}
+
+Tracer::Tracer(const Scene& scene, bool alphaBackground)
+    : scene_(scene), appearances_(scene), alphaBackground_(alphaBackground) {
     // What the renderer draws so far: every object the geometry module intersects through and
     // through. The parser reports the rest as not rendered.
     for (const SceneObject& object : scene.objects) {
@@ -72,54 +133,353 @@ bool mayHit(const BoundingBox& box, const Ray& ray, double maxDistance) {
 
 }  // namespace
 
-bool Tracer::nearestHit(const Ray& ray, Hit& hit) const {
+glm::dvec4 Tracer::trace(const Ray& ray) const {
+    RayState state;
+    state.alphaBackground = alphaBackground_;
+    const Radiance r = traceRay(ray, 1.0, state, false);
+    return {r.rgb, 1.0 - r.transmit};
+}
+
+Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState& state, bool continued) const {
+    if (state.level >= scene_.globals.maxTraceLevel || weight < scene_.globals.adcBailout) return {};
+    Hit hit;
+    const bool found = nearestHit(ray, state, hit);
+    RayState here = state;
+    // A ray that only carries on through a surface (no bending) does not count as a new level.
+    if (!continued) ++here.level;
+    return found ? surfaceColor(ray, hit, weight, here) : background(here);
+}
+
+bool Tracer::nearestHit(const Ray& ray, const RayState& state, Hit& hit) const {
     double nearest = kInfinity;
     for (const Drawn& drawn : drawn_) {
+        const SceneObject& object = *drawn.object;
+        if ((state.image && object.noImage) || (state.reflected && object.noReflection)) continue;
         if (!mayHit(drawn.box, ray, nearest)) continue;
-        if (auto found = povtrace::nearestHit(*drawn.object, ray, kMinHitDistance, nearest)) {
+        if (auto found = povtrace::nearestHit(object, ray, kMinHitDistance, nearest)) {
             nearest = found->distance;
-            hit = {drawn.object, found->distance, found->normal};
+            hit = {found->object, found->distance, found->normal};
         }
     }
-    return hit.object != nullptr;
+    return hit.primitive != nullptr;
 }
 
-bool Tracer::inShadow(const glm::dvec3& point, const LightSource& light) const {
-    const glm::dvec3 toLight = light.position - point;
-    const double distance = glm::length(toLight);
-    const Ray ray{point, toLight / distance};
-    for (const Drawn& drawn : drawn_) {
-        if (mayHit(drawn.box, ray, distance) && povtrace::nearestHit(*drawn.object, ray, kShadowTolerance, distance))
-            return true;
+Tracer::Radiance Tracer::background(const RayState& state) const {
+    const Color& bg = scene_.background;
+    if (scene_.languageVersion < 3.7) {
+        // POV-Ray 3.6's sky: with an alpha channel, the background is clear black.
+        if (state.alphaBackground) return {glm::dvec3(0.0), 1.0};
+        return {bg.rgb, bg.transmit};
     }
-    return false;
+    // 3.7 treats the background as one more clear layer behind everything; without an alpha channel
+    // its filter and transmit are ignored.
+    Color c = bg;
+    if (!state.alphaBackground) c.filter = c.transmit = 0.0;
+    Radiance r;
+    r.rgb = c.rgb * opacity(c, scene_.languageVersion);
+    r.transmit = std::min(1.0, std::fabs(greyscale(transmittance(c))));
+    return r;
 }
 
-glm::dvec3 Tracer::shade(const Ray& ray, const Hit& hit) const {
-    const Texture& texture = hit.object->texture.top();
+Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const {
+    const Appearance& appearance = appearances_.of(hit.primitive);
     const glm::dvec3 point = ray.at(hit.distance);
-    const glm::dvec3 pigment = pigmentColor(texture.pigment, point, lookup_).rgb;
-    // Light falls on the side of the surface the ray came from.
-    glm::dvec3 normal = hit.normal;
-    if (glm::dot(normal, ray.direction) > 0) normal = -normal;
-
-    glm::dvec3 color = pigment * texture.finish.ambient * scene_.globals.ambientLight;
-    for (const LightSource& light : scene_.lights) {
-        const glm::dvec3 toLight = glm::normalize(light.position - point);
-        const double cosine = glm::dot(normal, toLight);
-        if (cosine <= 0 || inShadow(point, light)) continue;
-        color += pigment * light.color.rgb * (texture.finish.diffuse * cosine);
-    }
-    return color;
+    glm::dvec3 rawNormal = hit.normal;
+    const bool fromInside = glm::dot(rawNormal, ray.direction) > 0.0;
+    if (fromInside) rawNormal = -rawNormal;
+    const Texture* texture = fromInside && appearance.interiorTexture ? appearance.interiorTexture : appearance.texture;
+    // Each light's colour after the shadow test, shared by all layers and blended textures of the hit.
+    std::vector<std::optional<glm::dvec3>> lightCache(scene_.lights.size());
+    return textureColor(*texture, point, rawNormal, ray, hit, weight, state, lightCache);
 }
 
-glm::dvec4 Tracer::trace(const Ray& ray) const {
-    Hit hit;
-    if (!nearestHit(ray, hit)) {
-        const Color& background = scene_.background;
-        return {background.rgb, 1.0 - background.transmit};
+Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
+                                      const Ray& ray, const Hit& hit, double weight, const RayState& state,
+                                      std::vector<std::optional<glm::dvec3>>& lightCache) const {
+    if (texture.isPlain()) return litLayers(texture, point, rawNormal, ray, hit, weight, state, lightCache);
+    glm::dvec3 local;
+    const TextureBlend blend = blendAt(texture, point, local);
+    if (!blend.current) return {};
+    Radiance r = textureColor(*blend.current, local, rawNormal, ray, hit, weight, state, lightCache);
+    if (!blend.previous) return r;
+    const Radiance other = textureColor(*blend.previous, local, rawNormal, ray, hit, weight, state, lightCache);
+    const double w = blend.currentWeight;
+    return {w * r.rgb + (1.0 - w) * other.rgb, w * r.transmit + (1.0 - w) * other.transmit};
+}
+
+// POV-Ray's ComputeLightedTexture: each layer adds its own lit colour, seen through the layers above
+// it; then the light passing through all of them (refraction), then each layer's reflection.
+Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
+                                   const Ray& ray, const Hit& hit, double weight, const RayState& state,
+                                   std::vector<std::optional<glm::dvec3>>& lightCache) const {
+    const Appearance& appearance = appearances_.of(hit.primitive);
+    const double adcBailout = scene_.globals.adcBailout;
+    struct LayerReflection {
+        const Finish* finish;
+        glm::dvec3 normal;
+        Reflectivity reflectivity;
+    };
+    std::vector<LayerReflection> reflections;
+    Radiance result;
+    glm::dvec3 filter(1.0);  // what of the light from behind gets through the layers so far
+    double clearness = 1.0;
+    const std::vector<const Texture*> layers = layersTopFirst(texture);
+    const glm::dvec3 topNormal = rawNormal;  // no normal perturbation yet: every layer's normal is the surface's
+    for (const Texture* layer : layers) {
+        if (clearness <= adcBailout) break;
+        const Finish& finish = layer->finish;
+        const glm::dvec3 normal = rawNormal;
+        const Color pigment = pigmentColor(layer->pigment, point, lookup_);
+
+        const double cosIncidence = -glm::dot(ray.direction, normal);
+        Reflectivity reflection = reflectivity(finish.reflection, cosIncidence, relativeIor(state, appearance.interior),
+                                               weight * clearness);
+        if (finish.reflection.metallic != 0.0)
+            reflection.color = metallicTint(finish.reflection.metallic, cosIncidence, pigment.rgb, reflection.color);
+        reflections.push_back({&finish, normal, reflection});
+
+        const double layerOpacity = opacity(pigment, scene_.languageVersion);
+        glm::dvec3 own = pigment.rgb * finish.ambient * scene_.globals.ambientLight * layerOpacity;
+        own += pigment.rgb * finish.emission * layerOpacity;
+        if (finish.diffuse != 0.0 || finish.backsideDiffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0) {
+            for (std::size_t i = 0; i < scene_.lights.size(); ++i)
+                own += lightContribution(i, finish, point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
+                                         lightCache);
+        }
+        result.rgb += own * filter;
+
+        filter *= transmittance(pigment);
+        if (finish.conserveEnergy) filter *= glm::min(glm::dvec3(1.0), glm::dvec3(1.0) - reflection.color);
+        clearness = std::min(1.0, std::fabs(greyscale(filter)));
     }
-    return {shade(ray, hit), 1.0};
+
+    bool totalReflection = false;
+    if (clearness > adcBailout) {
+        const Interior* interior = appearance.interior;
+        const double throughWeight = weight * brightest(glm::abs(filter));
+        const Radiance through = refract(layers.front()->finish, interior, point, ray, topNormal, rawNormal,
+                                         throughWeight, state, totalReflection);
+        glm::dvec3 fade(1.0);
+        if (state.interiors.contains(interior)) fade = interiorFade(*interior, hit.distance, false);
+        if (totalReflection) {
+            result.rgb += fade * through.rgb;
+        } else {
+            result.rgb += fade * through.rgb * filter;
+            result.transmit = greyscale(fade) * through.transmit * clearness;
+        }
+    }
+
+    for (const LayerReflection& layer : reflections) {
+        if (totalReflection && glm::all(glm::lessThanEqual(glm::abs(topNormal - layer.normal), glm::dvec3(kEpsilon))))
+            continue;  // the refraction already reflected along this normal
+        if (layer.reflectivity.color == glm::dvec3(0.0)) continue;
+        const Radiance mirrored = reflect(*layer.finish, point, ray, layer.normal, rawNormal, layer.reflectivity.weight, state);
+        const double exponent = layer.finish->reflection.exponent;
+        glm::dvec3 seen = mirrored.rgb;
+        if (exponent != 1.0) seen = glm::pow(seen, glm::dvec3(1.0 / exponent));
+        result.rgb += layer.reflectivity.color * seen;
+    }
+    return result;
+}
+
+glm::dvec3 Tracer::lightContribution(std::size_t lightIndex, const Finish& finish, const glm::dvec3& point,
+                                     const Ray& eye, const glm::dvec3& normal, const glm::dvec3& pigment,
+                                     double layerOpacity, const Appearance& appearance, const RayState& state,
+                                     std::vector<std::optional<glm::dvec3>>& lightCache) const {
+    const LightSource& light = scene_.lights[lightIndex];
+    const LightRay toLight = lightRay(light, point);
+    glm::dvec3 color = light.color.rgb * lightAttenuation(light, point, toLight);
+    if (isBlack(color)) return glm::dvec3(0.0);  // outside a spotlight's cone
+    bool backside = false;
+    if (!appearance.doubleIlluminate && glm::dot(normal, toLight.direction) < kEpsilon) {
+        if (finish.backsideDiffuse == 0.0) return glm::dvec3(0.0);
+        backside = true;
+    }
+    if (!light.shadowless) {
+        std::optional<glm::dvec3>& cached = lightCache[lightIndex];
+        if (!cached) cached = lightThroughShadows(light, toLight, point, color, state);
+        color = *cached;
+    }
+    if (isBlack(color)) return glm::dvec3(0.0);
+    const double cosIncidence = glm::dot(normal, toLight.direction);
+    glm::dvec3 sum = diffuseTerm(finish, cosIncidence, backside, layerOpacity) * pigment * color;
+    // Shadowless (fill) lights make no highlights, and neither does light from behind.
+    if (light.shadowless || backside) return sum;
+    auto highlight = [&](double intensity) {
+        return finish.metallic > 0.0 ? intensity * metallicTint(finish.metallic, cosIncidence, pigment, color)
+                                     : intensity * color;
+    };
+    if (finish.phong > 0.0) sum += highlight(phongTerm(finish, eye.direction, normal, toLight.direction));
+    if (finish.specular > 0.0) sum += highlight(specularTerm(finish, eye.direction, normal, toLight.direction));
+    return sum;
+}
+
+// The ratio of indices of refraction that fresnel reflection sees (POV-Ray's ComputeRelativeIOR,
+// whose choice of the medium on the other side is simpler than refraction's).
+double Tracer::relativeIor(const RayState& state, const Interior* interior) const {
+    const Interiors& inside = state.interiors;
+    if (inside.empty()) return interior->ior;
+    if (inside.contains(interior)) return inside.size() == 1 ? 1.0 / interior->ior : inside.innermost()->ior / interior->ior;
+    return interior->ior / inside.innermost()->ior;
+}
+
+Tracer::Radiance Tracer::reflect(const Finish&, const glm::dvec3& point, const Ray& ray, const glm::dvec3& normal,
+                                 const glm::dvec3& rawNormal, double weight, const RayState& state) const {
+    glm::dvec3 direction = ray.direction - 2.0 * glm::dot(ray.direction, normal) * normal;
+    // A bumped normal can send the ray into the surface: bend it back out, as POV-Ray does.
+    const double n = glm::dot(direction, rawNormal);
+    if (n < 0.0) {
+        if (glm::dot(direction, normal) < 0.0) direction = ray.direction - 2.0 * glm::dot(ray.direction, rawNormal) * rawNormal;
+        else direction += -2.0 * n * rawNormal;
+    }
+    RayState next = state;
+    next.image = false;
+    next.reflected = true;
+    next.alphaBackground = false;
+    return traceRay({point, glm::normalize(direction)}, weight, next, false);
+}
+
+Tracer::Radiance Tracer::refract(const Finish& finish, const Interior* interior, const glm::dvec3& point, const Ray& ray,
+                                 const glm::dvec3& normal, const glm::dvec3& rawNormal, double weight,
+                                 const RayState& state, bool& totalReflection) const {
+    // Which side of which interior the ray goes to. Nested objects count as outside the ones around
+    // them; where objects overlap, the overlap belongs to the one entered last.
+    RayState next = state;
+    double ior = 1.0;
+    Interiors& inside = next.interiors;
+    if (inside.empty()) {
+        inside.enter(interior);
+        ior = 1.0 / interior->ior;
+    } else if (inside.innermost() == interior) {
+        inside.leave(interior);
+        ior = inside.empty() ? interior->ior : interior->ior / inside.innermost()->ior;
+    } else if (inside.leave(interior)) {
+        ior = 1.0;
+    } else {
+        ior = inside.innermost()->ior / interior->ior;
+        inside.enter(interior);
+    }
+    totalReflection = false;
+    if (std::fabs(ior - 1.0) < kEpsilon) return traceRay({point, ray.direction}, weight, next, true);
+
+    double n = glm::dot(ray.direction, normal);
+    glm::dvec3 facing = normal;
+    if (n <= 0.0) n = -n;
+    else facing = -normal;
+    // Heckbert's method.
+    double t = 1.0 + ior * ior * (n * n - 1.0);
+    if (t < 0.0) {
+        totalReflection = true;
+        return reflect(finish, point, ray, normal, rawNormal, weight, state);
+    }
+    t = ior * n - std::sqrt(t);
+    return traceRay({point, ior * ray.direction + t * facing}, weight, next, false);
+}
+
+glm::dvec3 Tracer::lightThroughShadows(const LightSource& light, const LightRay& toLight, const glm::dvec3& point,
+                                       const glm::dvec3& color, const RayState& state) const {
+    if (light.hasAreaLight && light.area.size1 > 0 && light.area.size2 > 0)
+        return areaShadow(light, point, color, state);
+    return pointShadow(light, toLight.distance, {point, toLight.direction}, color, state.interiors);
+}
+
+// POV-Ray's TracePointLightShadowRay: from the surface towards the light, every object on the way
+// filters the light; an opaque one stops it.
+glm::dvec3 Tracer::pointShadow(const LightSource&, double distance, Ray ray, glm::dvec3 color, Interiors interiors) const {
+    for (;;) {
+        Hit hit;
+        double nearest = distance;
+        for (const Drawn& drawn : drawn_) {
+            if (drawn.object->noShadow || !mayHit(drawn.box, ray, nearest)) continue;
+            if (auto found = povtrace::nearestHit(*drawn.object, ray, kShadowTolerance, nearest)) {
+                nearest = found->distance;
+                hit = {found->object, found->distance, found->normal};
+            }
+        }
+        if (!hit.primitive || hit.distance >= distance - kShadowTolerance) return color;
+        const Appearance& appearance = appearances_.of(hit.primitive);
+        glm::dvec3 rawNormal = hit.normal;
+        const bool fromInside = glm::dot(rawNormal, ray.direction) > 0.0;
+        if (fromInside) rawNormal = -rawNormal;
+        const Texture* texture =
+            fromInside && appearance.interiorTexture ? appearance.interiorTexture : appearance.texture;
+        const glm::dvec3 point = ray.at(hit.distance);
+        color *= shadowFilter(*texture, point, hit, interiors);
+        if (isBlack(color)) return glm::dvec3(0.0);
+        // The ray enters the object here, or leaves it.
+        if (interiors.empty() || !interiors.leave(appearance.interior)) interiors.enter(appearance.interior);
+        distance -= hit.distance;
+        ray.origin = point;
+    }
+}
+
+glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point, const Hit& hit,
+                                const Interiors& interiors) const {
+    if (!texture.isPlain()) {
+        glm::dvec3 local;
+        const TextureBlend blend = blendAt(texture, point, local);
+        if (!blend.current) return glm::dvec3(0.0);
+        const glm::dvec3 f = shadowFilter(*blend.current, local, hit, interiors);
+        if (!blend.previous) return f;
+        return blend.currentWeight * f + (1.0 - blend.currentWeight) * shadowFilter(*blend.previous, local, hit, interiors);
+    }
+    glm::dvec3 through(1.0);
+    for (const Texture* layer : layersTopFirst(texture)) through *= transmittance(pigmentColor(layer->pigment, point, lookup_));
+    const Interior* interior = appearances_.of(hit.primitive).interior;
+    if (interiors.contains(interior)) through *= interiorFade(*interior, hit.distance, true);
+    return through;
+}
+
+// POV-Ray's TraceAreaLightShadowRay: the corners of the light's grid first, each quarter subdivided
+// while the corners differ (or down to the adaptive level), averaging what reaches the point.
+glm::dvec3 Tracer::areaShadow(const LightSource& light, const glm::dvec3& point, const glm::dvec3& color,
+                              const RayState& state) const {
+    const AreaLight& area = light.area;
+    glm::dvec3 axis1 = area.axis1, axis2 = area.axis2;
+    if (area.orient) {
+        const glm::dvec3 d = lightRay(light, point).direction;
+        const double length = glm::length(axis1);
+        const glm::dvec3 up = std::fabs(std::fabs(d.z) - 1.0) < 0.01 ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1);
+        axis1 = glm::normalize(glm::cross(d, up)) * length;
+        axis2 = glm::normalize(glm::cross(d, glm::normalize(glm::cross(d, up)))) * length;
+    }
+    const int size1 = area.size1, size2 = area.size2;
+    std::vector<std::optional<glm::dvec3>> grid(std::size_t(size1) * size2);
+    auto sample = [&](int u, int v) -> glm::dvec3 {
+        std::optional<glm::dvec3>& known = grid[std::size_t(u) * size2 + v];
+        if (known) return *known;
+        glm::dvec3 offset(0.0);
+        if (area.circular) {
+            double ju = double(u) / (size1 - 1) - 0.5 + 0.001, jv = double(v) / (size2 - 1) - 0.5 + 0.001;
+            const double scale = std::max(std::fabs(ju), std::fabs(jv)) / std::sqrt(ju * ju + jv * jv);
+            offset = axis1 * (ju * scale) + axis2 * (jv * scale);
+        } else {
+            if (size1 > 1) offset += axis1 * (double(u) / (size1 - 1) - 0.5);
+            if (size2 > 1) offset += axis2 * (double(v) / (size2 - 1) - 0.5);
+        }
+        const LightRay toSample = lightRay(light, point, offset);
+        known = pointShadow(light, toSample.distance, {point, toSample.direction}, color, state.interiors);
+        return *known;
+    };
+    auto distance = [](const glm::dvec3& a, const glm::dvec3& b) {
+        const glm::dvec3 d = glm::abs(a - b);
+        return d.r + d.g + d.b;
+    };
+    auto subset = [&](auto& self, int u1, int v1, int u2, int v2, int level) -> glm::dvec3 {
+        glm::dvec3 corner[4] = {sample(u1, v1), sample(u2, v1), sample(u1, v2), sample(u2, v2)};
+        if ((u2 - u1 > 1 || v2 - v1 > 1) &&
+            (level < area.adaptive || distance(corner[0], corner[1]) > 0.1 || distance(corner[1], corner[3]) > 0.1 ||
+             distance(corner[3], corner[2]) > 0.1 || distance(corner[2], corner[0]) > 0.1)) {
+            const int uLow = int(std::floor((u1 + u2) / 2.0)), uHigh = int(std::ceil((u1 + u2) / 2.0));
+            const int vLow = int(std::floor((v1 + v2) / 2.0)), vHigh = int(std::ceil((v1 + v2) / 2.0));
+            corner[0] = self(self, u1, v1, uLow, vLow, level + 1);
+            corner[1] = self(self, uHigh, v1, u2, vLow, level + 1);
+            corner[2] = self(self, u1, vHigh, uLow, v2, level + 1);
+            corner[3] = self(self, uHigh, vHigh, u2, v2, level + 1);
+        }
+        return (corner[0] + corner[1] + corner[2] + corner[3]) * 0.25;
+    };
+    return subset(subset, 0, 0, size1 - 1, size2 - 1, 0);
 }
 
 }  // namespace povtrace

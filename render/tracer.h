@@ -1,36 +1,108 @@
 #pragma once
-// Follows one ray into the scene and returns the colour it brings back: the nearest surface, shaded by
-// its finish under each light that reaches it, or the background.
+// Follows one ray into the scene and returns the colour it brings back, as POV-Ray 3.7's Whitted
+// tracer does: the nearest surface, each texture layer lit by every light that reaches it (shadow rays
+// tinted by the filtering objects they pass), then the refracted and reflected rays, each traced in
+// turn until max_trace_level or until its weight falls below adc_bailout; the background for rays that
+// escape.
 
 #include "geometry/bounds.h"
 #include "geometry/ray.h"
+#include "render/appearance.h"
 #include "scene/scene.h"
 #include "texture/lookup_settings.h"
 
 #include <glm/vec4.hpp>
 
+#include <array>
+#include <optional>
 #include <vector>
 
 namespace povtrace {
 
+struct LightRay;
+
 class Tracer {
 public:
-    explicit Tracer(const Scene& scene);
+    // `alphaBackground`: the picture has an alpha channel (+UA), so the background's transmit shows.
+    explicit Tracer(const Scene& scene, bool alphaBackground = false);
 
     // RGB in working space and alpha (1 where a surface was hit or the background is opaque).
     glm::dvec4 trace(const Ray& ray) const;
 
 private:
-    struct Hit {
-        const SceneObject* object = nullptr;
-        double distance = 0.0;
-        glm::dvec3 normal{0.0};
+    // Colour with the transmittance that the alpha channel is made from.
+    struct Radiance {
+        glm::dvec3 rgb{0.0};
+        double transmit = 0.0;
     };
-    bool nearestHit(const Ray& ray, Hit& hit) const;
-    bool inShadow(const glm::dvec3& point, const LightSource& light) const;
-    glm::dvec3 shade(const Ray& ray, const Hit& hit) const;
+
+    // The interiors a ray is inside, innermost last, as POV-Ray keeps them on each ray.
+    class Interiors {
+    public:
+        bool empty() const { return count_ == 0; }
+        int size() const { return count_; }
+        const Interior* innermost() const { return items_[count_ - 1]; }
+        bool contains(const Interior* interior) const;
+        void enter(const Interior* interior);
+        bool leave(const Interior* interior);  // false if the ray was not inside it
+    private:
+        std::array<const Interior*, 16> items_{};
+        int count_ = 0;
+    };
+
+    // What a ray carries besides its geometry.
+    struct RayState {
+        int level = 0;             // surfaces met so far on the way from the camera
+        Interiors interiors;
+        bool image = true;         // seen from the camera directly or through refraction only
+        bool reflected = false;    // a reflection lies on its way
+        bool alphaBackground = false;
+    };
+
+    struct Hit {
+        const SceneObject* primitive = nullptr;
+        double distance = 0.0;
+        glm::dvec3 normal{0.0};  // as the geometry gives it: out of the solid
+    };
+
+    Radiance traceRay(const Ray& ray, double weight, const RayState& state, bool continued) const;
+    bool nearestHit(const Ray& ray, const RayState& state, Hit& hit) const;
+    Radiance background(const RayState& state) const;
+
+    // The lit colour of the surface a ray hit.
+    Radiance surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const;
+    Radiance textureColor(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
+                          const Ray& ray, const Hit& hit, double weight, const RayState& state,
+                          std::vector<std::optional<glm::dvec3>>& lightCache) const;
+    Radiance litLayers(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal, const Ray& ray,
+                       const Hit& hit, double weight, const RayState& state,
+                       std::vector<std::optional<glm::dvec3>>& lightCache) const;
+    glm::dvec3 lightContribution(std::size_t lightIndex, const Finish& finish, const glm::dvec3& point,
+                                 const Ray& eye, const glm::dvec3& normal, const glm::dvec3& pigment,
+                                 double layerOpacity, const Appearance& appearance, const RayState& state,
+                                 std::vector<std::optional<glm::dvec3>>& lightCache) const;
+    Radiance reflect(const Finish& finish, const glm::dvec3& point, const Ray& ray, const glm::dvec3& normal,
+                     const glm::dvec3& rawNormal, double weight, const RayState& state) const;
+    // The refracted (or, at total internal reflection, reflected) light; `totalReflection` says which.
+    Radiance refract(const Finish& finish, const Interior* interior, const glm::dvec3& point, const Ray& ray,
+                     const glm::dvec3& normal, const glm::dvec3& rawNormal, double weight, const RayState& state,
+                     bool& totalReflection) const;
+    double relativeIor(const RayState& state, const Interior* interior) const;
+
+    // The light's colour where it reaches `point`, after the objects on the way have filtered it.
+    glm::dvec3 lightThroughShadows(const LightSource& light, const LightRay& toLight, const glm::dvec3& point,
+                                   const glm::dvec3& color, const RayState& state) const;
+    glm::dvec3 pointShadow(const LightSource& light, double distance, Ray ray, glm::dvec3 color,
+                           Interiors interiors) const;
+    glm::dvec3 areaShadow(const LightSource& light, const glm::dvec3& point, const glm::dvec3& color,
+                          const RayState& state) const;
+    // How much light the surface at the hit lets through (per channel) and the interiors after it.
+    glm::dvec3 shadowFilter(const Texture& texture, const glm::dvec3& point, const Hit& hit,
+                            const Interiors& interiors) const;
 
     const Scene& scene_;
+    Appearances appearances_;
+    bool alphaBackground_;
     // The objects drawn, each with its bounding box: a ray that misses the box skips the object.
     struct Drawn {
         const SceneObject* object;

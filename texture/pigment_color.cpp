@@ -1,5 +1,6 @@
 #include "texture/pigment_color.h"
 
+#include "texture/blend_search.h"
 #include "texture/default_maps.h"
 #include "texture/image_lookup.h"
 #include "texture/pattern_value.h"
@@ -30,27 +31,12 @@ Color mix(const Color& from, const Color& to, double fraction) {
     return c;
 }
 
-// POV-Ray keeps map values in single precision: an entry at 0.3 sits at float(0.3).
-double entryValue(double value) { return double(float(value)); }
-
-// The two entries around `value`: equal when it falls on one, or beyond either end.
-template <typename Entries>
-std::pair<std::size_t, std::size_t> search(const Entries& entries, double value) {
-    const std::size_t last = entries.size() - 1;
-    if (value >= entryValue(entries[last].value)) return {last, last};
-    std::size_t previous = 0, current = 0;
-    while (value > entryValue(entries[current].value)) previous = current++;
-    if (value == entryValue(entries[current].value)) previous = current;
-    return {previous, current};
-}
-
 template <typename Entries, typename ColorOf>
 Color lookUp(const Entries& entries, double value, ColorOf colorOf) {
-    const auto [previous, current] = search(entries, value);
-    const Color at = colorOf(entries[current].item);
-    if (previous == current) return at;
-    const double from = entryValue(entries[previous].value), to = entryValue(entries[current].value);
-    return mix(colorOf(entries[previous].item), at, (value - from) / (to - from));
+    const auto neighbours = blendNeighbours(entries, value);
+    const Color at = colorOf(entries[neighbours.second].item);
+    if (neighbours.first == neighbours.second) return at;
+    return mix(colorOf(entries[neighbours.first].item), at, blendFraction(entries, neighbours, value));
 }
 
 Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings);
