@@ -2,6 +2,7 @@ add_library(povtrace_render STATIC
   appearance.cpp
   finish_terms.cpp
   light_ray.cpp
+  object_index.cpp
   tracer.cpp
   gamma.cpp
   jitter.cpp

@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -105,6 +106,12 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
         const glm::dvec3 margin = 1e-5 * (glm::abs(box.minimum) + glm::abs(box.maximum)) + 1e-9;
         drawn_.push_back({&object, {box.minimum - margin, box.maximum + margin}});
     }
+    std::vector<BoundingBox> boxes;
+    boxes.reserve(drawn_.size());
+    for (const Drawn& drawn : drawn_) boxes.push_back(drawn.box);
+    index_ = std::make_unique<ObjectIndex>(boxes);
+    static std::atomic<std::uint64_t> tracers{0};
+    id_ = ++tracers;
     const GammaPolicy gamma = gammaPolicy(scene);
     lookup_.gammaHandling = gamma.enabled;
     lookup_.workingGamma = gamma.workingGamma;
@@ -152,15 +159,17 @@ Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState&
 
 bool Tracer::nearestHit(const Ray& ray, const RayState& state, Hit& hit) const {
     double nearest = kInfinity;
-    for (const Drawn& drawn : drawn_) {
+    index_->forEachCandidate(ray, nearest, [&](std::uint32_t item, double& maxDistance) {
+        const Drawn& drawn = drawn_[item];
         const SceneObject& object = *drawn.object;
-        if ((state.image && object.noImage) || (state.reflected && object.noReflection)) continue;
-        if (!mayHit(drawn.box, ray, nearest)) continue;
-        if (auto found = povtrace::nearestHit(object, ray, kMinHitDistance, nearest)) {
-            nearest = found->distance;
+        if ((state.image && object.noImage) || (state.reflected && object.noReflection)) return true;
+        if (!mayHit(drawn.box, ray, maxDistance)) return true;
+        if (auto found = povtrace::nearestHit(object, ray, kMinHitDistance, maxDistance)) {
+            maxDistance = found->distance;
             hit = {found->object, found->distance, found->normal};
         }
-    }
+        return true;
+    });
     return hit.primitive != nullptr;
 }
 
@@ -383,33 +392,64 @@ glm::dvec3 Tracer::lightThroughShadows(const LightSource& light, const LightRay&
     return pointShadow(light, toLight.distance, {point, toLight.direction}, color, state.interiors);
 }
 
+namespace {
+
+// Per thread, the object that last blocked each light completely: POV-Ray tests it first, since the
+// next shadow ray is likely blocked by it too. It only saves time: an object that blocks all light
+// leaves black whatever else lies on the way.
+struct BlockerCache {
+    std::uint64_t tracer = 0;
+    std::vector<std::int64_t> byLight;  // index into the drawn objects, -1 for none
+};
+thread_local BlockerCache blockers;
+
+}  // namespace
+
 // POV-Ray's TracePointLightShadowRay: from the surface towards the light, every object on the way
 // filters the light; an opaque one stops it.
-glm::dvec3 Tracer::pointShadow(const LightSource&, double distance, Ray ray, glm::dvec3 color, Interiors interiors) const {
-    for (;;) {
-        Hit hit;
-        double nearest = distance;
-        for (const Drawn& drawn : drawn_) {
-            if (drawn.object->noShadow || !mayHit(drawn.box, ray, nearest)) continue;
-            if (auto found = povtrace::nearestHit(*drawn.object, ray, kShadowTolerance, nearest)) {
-                nearest = found->distance;
-                hit = {found->object, found->distance, found->normal};
-            }
-        }
-        if (!hit.primitive || hit.distance >= distance - kShadowTolerance) return color;
+glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ray, glm::dvec3 color, Interiors interiors) const {
+    if (blockers.tracer != id_) blockers = {id_, std::vector<std::int64_t>(scene_.lights.size(), -1)};
+    std::int64_t& blocker = blockers.byLight[std::size_t(&light - scene_.lights.data())];
+    auto filterAt = [&](const Hit& hit) {
         const Appearance& appearance = appearances_.of(hit.primitive);
-        glm::dvec3 rawNormal = hit.normal;
-        const bool fromInside = glm::dot(rawNormal, ray.direction) > 0.0;
-        if (fromInside) rawNormal = -rawNormal;
+        const bool fromInside = glm::dot(hit.normal, ray.direction) > 0.0;
         const Texture* texture =
             fromInside && appearance.interiorTexture ? appearance.interiorTexture : appearance.texture;
-        const glm::dvec3 point = ray.at(hit.distance);
-        color *= shadowFilter(*texture, point, hit, interiors);
-        if (isBlack(color)) return glm::dvec3(0.0);
+        return shadowFilter(*texture, ray.at(hit.distance), hit, interiors);
+    };
+    if (blocker >= 0) {
+        const auto found = povtrace::nearestHit(*drawn_[blocker].object, ray, kShadowTolerance, distance);
+        if (found && found->distance < distance - kShadowTolerance &&
+            isBlack(filterAt({found->object, found->distance, found->normal})))
+            return glm::dvec3(0.0);
+    }
+    bool filtered = false;  // light passed a clear object already
+    for (;;) {
+        Hit hit;
+        std::int64_t hitItem = -1;
+        double nearest = distance;
+        index_->forEachCandidate(ray, nearest, [&](std::uint32_t item, double& maxDistance) {
+            const Drawn& drawn = drawn_[item];
+            if (drawn.object->noShadow || !mayHit(drawn.box, ray, maxDistance)) return true;
+            if (auto found = povtrace::nearestHit(*drawn.object, ray, kShadowTolerance, maxDistance)) {
+                maxDistance = found->distance;
+                hit = {found->object, found->distance, found->normal};
+                hitItem = item;
+            }
+            return true;
+        });
+        if (!hit.primitive || hit.distance >= distance - kShadowTolerance) return color;
+        color *= filterAt(hit);
+        if (isBlack(color)) {
+            if (!filtered) blocker = hitItem;
+            return glm::dvec3(0.0);
+        }
+        filtered = true;
         // The ray enters the object here, or leaves it.
-        if (interiors.empty() || !interiors.leave(appearance.interior)) interiors.enter(appearance.interior);
+        const Interior* interior = appearances_.of(hit.primitive).interior;
+        if (interiors.empty() || !interiors.leave(interior)) interiors.enter(interior);
         distance -= hit.distance;
-        ray.origin = point;
+        ray.origin = ray.at(hit.distance);
     }
 }
 

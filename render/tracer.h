@@ -8,12 +8,15 @@
 #include "geometry/bounds.h"
 #include "geometry/ray.h"
 #include "render/appearance.h"
+#include "render/object_index.h"
 #include "scene/scene.h"
 #include "texture/lookup_settings.h"
 
 #include <glm/vec4.hpp>
 
 #include <array>
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -109,6 +112,8 @@ private:
         BoundingBox box;
     };
     std::vector<Drawn> drawn_;
+    std::unique_ptr<ObjectIndex> index_;  // over drawn_
+    std::uint64_t id_ = 0;                // tells this tracer's per-thread caches from another's
     LookupSettings lookup_;  // the scene's gamma, for looking images up
 };
 
