@@ -11,8 +11,9 @@ add_executable(povtrace_unit_tests
   function_test.cpp
   geometry_test.cpp
   finish_terms_test.cpp
+  pattern_test.cpp
 )
-target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_options
+target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_texture povtrace_options
   povtrace_app GTest::gtest_main)
 target_compile_definitions(povtrace_unit_tests PRIVATE
   POVTRACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

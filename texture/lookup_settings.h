@@ -8,6 +8,9 @@ struct LookupSettings {
     // light and re-encoded for the working gamma; with it off they are used as the file has them.
     bool gammaHandling = true;
     double workingGamma = 1.0;
+    // global_settings { noise_generator }, or the default of the scene's language version (1 before
+    // 3.5, else 2): the noise of patterns that do not name their own.
+    int noiseGenerator = 2;
 };
 
 }  // namespace povtrace

@@ -1,9 +1,11 @@
 #pragma once
 // A pattern's value at a point, as POV-Ray 3.7 computes it: the point is carried into the pattern's
-// space through its warps, the pattern function gives a value, and frequency, phase and the wave type
-// shape it. Only some patterns and warps can be looked up yet; canEvaluate says which.
+// space through its warps (texture/warps.h), the pattern function gives a value, and frequency, phase
+// and the wave type shape it. unevaluatedPart says what cannot be looked up yet.
 
 #include "scene/pattern.h"
+#include "texture/lookup_settings.h"
+#include "texture/warps.h"  // patternPoint, which every caller needs first
 
 #include <glm/vec3.hpp>
 
@@ -15,11 +17,9 @@ namespace povtrace {
 std::string unevaluatedPart(const Pattern& pattern);
 inline bool canEvaluate(const Pattern& pattern) { return unevaluatedPart(pattern).empty(); }
 
-// The point in the pattern's own space: every warp undone, newest first.
-glm::dvec3 patternPoint(const Pattern& pattern, const glm::dvec3& point);
-
 // The pattern's value at a point already in its own space, shaped by frequency, phase and wave.
-double patternValue(const Pattern& pattern, const glm::dvec3& point);
+// `settings` give the scene's noise generator; without them it is POV-Ray 3.7's default.
+double patternValue(const Pattern& pattern, const glm::dvec3& point, const LookupSettings& settings = {});
 
 // The name of the pattern's keyword ("checker", "image_map"...).
 const char* patternName(PatternKind kind);

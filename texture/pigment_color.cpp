@@ -4,7 +4,9 @@
 #include "texture/default_maps.h"
 #include "texture/image_lookup.h"
 #include "texture/pattern_value.h"
+#include "texture/warps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -49,6 +51,13 @@ std::optional<Color> listEntry(const Entries& entries, double value, ColorOf col
     return std::nullopt;
 }
 
+// Where the list stops short (or is not given), the pattern's default colours stand in by position:
+// the default map's entry `index`, whatever value it sits at (cubic's are at 0, 1, 1, 1, 1, 2).
+Color defaultListEntry(const ColorMap& defaults, double index) {
+    const std::size_t last = defaults.entries.size() - 1;
+    return defaults.entries[std::min(std::size_t(std::max(index, 0.0)), last)].item;
+}
+
 Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings) {
     switch (pigment.pattern.kind) {
     case PatternKind::None: return Color{};
@@ -62,7 +71,7 @@ Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSetti
         const std::optional<Color> color = imageColor(pattern.image, p, settings);
         return color ? *color : Color{glm::dvec3(1.0), 0.0, 1.0};
     }
-    const double value = patternValue(pattern, p);
+    const double value = patternValue(pattern, p, settings);
     // What a pigment map holds is looked up at the point in this pattern's space.
     auto subPigment = [&p, &settings](const std::shared_ptr<const Pigment>& item) {
         return item ? colorAt(*item, p, settings) : Color{};
@@ -73,7 +82,7 @@ Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSetti
         std::optional<Color> found;
         if (const auto* map = std::get_if<ColorMap>(&pigment.map)) found = listEntry(map->entries, value, plain);
         if (const auto* map = std::get_if<PigmentMap>(&pigment.map)) found = listEntry(map->entries, value, subPigment);
-        return found ? *found : lookUp(defaults.entries, value, plain);
+        return found ? *found : defaultListEntry(defaults, value);
     }
     if (const auto* map = std::get_if<ColorMap>(&pigment.map); map && !map->entries.empty())
         return lookUp(map->entries, value, plain);
