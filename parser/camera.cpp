@@ -62,7 +62,7 @@ void Parser::parseCamera() {
                 if (camera.cylinderType < 1 || camera.cylinderType > 4)
                     throw SceneError(where.location, "the cylinder camera's type must be 1, 2, 3 or 4");
             }
-            if (item == Keyword::MeshCamera) parseMeshCamera(camera.mesh);
+            if (item == Keyword::MeshCamera) parseMeshCamera(camera.mesh, token);
             if (!isFlat(*projection)) notRendered(token.location, "camera " + token.text);
             continue;
         }
@@ -82,7 +82,6 @@ void Parser::parseCamera() {
         case Keyword::FocalPoint: camera.blur.focalPoint = parseVector(); break;
         case Keyword::Bokeh: skipBlock(token); break;
         case Keyword::Normal: camera.hasNormal = true; skipBlock(token); break;
-        case Keyword::Smooth: camera.mesh.smooth = true; break;
         case Keyword::Location: camera.location = parseVector(); break;
         case Keyword::LookAt: lookAt = parseVector(); break;
         case Keyword::Right: camera.right = parseVector(); break;
@@ -138,17 +137,35 @@ void Parser::parseCamera() {
 }
 
 // mesh_camera { rays_per_pixel distribution_type [max_distance] MESH... }
-void Parser::parseMeshCamera(MeshCameraSetup& mesh) {
+// mesh_camera { RAYS DISTRIBUTION [MAX_DISTANCE] MESH... [smooth] }, the numbers without commas. Only
+// the keywords mesh and mesh2 bring a mesh, and both are read as a mesh (POV-Ray's Parse_Mesh): a
+// mesh2 works only as `mesh2 { Declared }`, a copy.
+void Parser::parseMeshCamera(MeshCameraSetup& mesh, const Token& keyword) {
     expect(TokenKind::LeftBrace, "after 'mesh_camera'");
-    mesh.raysPerPixel = int(parseFloat());
-    acceptComma();
+    const Token raysAt = peek();
+    const double rays = parseFloat();
+    if (int(rays) == 0) throw SceneError(raysAt.location, "Rays per pixel may not be 0");
+    mesh.raysPerPixel = int(rays);
+    const Token distributionAt = peek();
     mesh.distribution = int(parseFloat());
-    acceptComma();
-    if (beginsFloat(peekOperator()) && !beginsObjectOrName(peek())) mesh.maxDistance = parseFloat();
+    if (mesh.distribution < 0 || mesh.distribution > 3)
+        throw SceneError(distributionAt.location, "Unrecognized distribution method");
+    if ((mesh.distribution == 2 || mesh.distribution == 3) && mesh.raysPerPixel != 1)
+        throw SceneError(distributionAt.location, "Rays per pixel must be 1 for distribution method #2 or #3");
+    mesh.maxDistance = nextIsFloat() ? parseFloat() : 0.0;
     mesh.meshes.clear();
-    while (beginsObjectOrName(peek())) mesh.meshes.push_back(std::make_shared<const SceneObject>(parseObjectOrName()));
-    if (mesh.meshes.empty()) unexpected(peek(), "a mesh for the mesh_camera");
+    while (peek().is(Keyword::Mesh) || peek().is(Keyword::Mesh2))
+        mesh.meshes.push_back(std::make_shared<const SceneObject>(parseObject(&Parser::parseMesh)));
+    const Token smooth = peek();
+    mesh.smooth = accept(Keyword::Smooth);
+    if (mesh.smooth && mesh.distribution != 3)
+        throw SceneError(smooth.location, "Smooth can only be used with distribution method #3");
+    if (mesh.meshes.empty() && peek().is(TokenKind::RightBrace)) unexpected(peek(), "a mesh or mesh2");
     expect(TokenKind::RightBrace, "to close the mesh_camera");
+    if (mesh.distribution == 0 && std::size_t(mesh.raysPerPixel) > mesh.meshes.size())
+        throw SceneError(keyword.location, "Rays per pixel must be <= number of meshes for distribution method #0");
+    if (mesh.distribution == 3 && mesh.meshes.size() > 1)
+        warn(keyword.location, "Additional meshes after the first are ignored for distribution method #3");
 }
 
 }  // namespace povtrace

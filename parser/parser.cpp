@@ -302,10 +302,10 @@ Value Parser::parseRValue() {
 }
 
 
-SceneObject Parser::parseObject() {
+SceneObject Parser::parseObject(ShapeRule forcedRule) {
     SceneObject object;
     object.texture = defaultTexture_;
-    const Token& first = peek();
+    const Token first = peek();  // a copy: acceptObjectCopy() reads on and puts tokens back
     switch (first.keyword) {
     case Keyword::Object: {
         take();
@@ -336,11 +336,19 @@ SceneObject Parser::parseObject() {
     }
     case Keyword::Union: case Keyword::Merge: case Keyword::Intersection: case Keyword::Difference:
     case Keyword::LightGroup:
+        if (auto copy = acceptObjectCopy()) {
+            object = std::move(*copy);
+            break;
+        }
         object.shape = parseCsg();
         break;
     default: {
+        if (auto copy = acceptObjectCopy()) {
+            object = std::move(*copy);
+            break;
+        }
         const SourceLocation where = first.location;
-        const ShapeRule rule = shapeRule(first.keyword);
+        const ShapeRule rule = forcedRule ? forcedRule : shapeRule(first.keyword);
         if (!rule) reject(take(), "an object");
         object.shape = (this->*rule)();
         if (!renderable(object.shape)) notRendered(where, shapeName(object.shape));
@@ -351,7 +359,41 @@ SceneObject Parser::parseObject() {
     return object;
 }
 
-// union { OBJECT... [MODIFIERS] } and its kin; light sources inside belong to the scene.
+// Any shape or CSG keyword followed by the name of a declared object, `mesh { Name MODIFIERS }`,
+// copies that object whatever its kind (POV-Ray's Parse_Object_Id, at the start of every shape):
+// the mesh_camera scenes hand their meshes on so. Otherwise the keyword and '{' are put back.
+std::optional<SceneObject> Parser::acceptObjectCopy() {
+    Token keyword = take();
+    if (!peek().is(TokenKind::LeftBrace)) {
+        tokens_.unget(std::move(keyword));
+        return std::nullopt;
+    }
+    Token open = take();
+    if (nextIsDeclaredObject()) {
+        const Token name = take();
+        const Value value = parseIdentifierValue(name, false);  // Objects[I] as well
+        if (const SceneObject* base = declared<SceneObject>(value)) return *base;
+        throw SceneError(name.location, "'" + name.text + "' is a " + value.kindName() + ", not an object");
+    }
+    tokens_.unget(std::move(open));
+    tokens_.unget(std::move(keyword));
+    return std::nullopt;
+}
+
+bool Parser::nextIsDeclaredObject() {
+    const Token& next = peek();
+    if (!next.is(TokenKind::Identifier)) return false;
+    const Symbol* symbol = symbols_.lookup(next.text);
+    if (declared<SceneObject>(symbol)) return true;
+    // An array element is an object if the array holds objects: its elements are all of one kind.
+    if (!symbol || !symbol->value || symbol->value->kind() != Value::Kind::Array) return false;
+    for (const std::optional<Value>& element : symbol->value->array()->elements)
+        if (element) return declared<SceneObject>(*element) != nullptr;
+    return false;
+}
+
+// union { OBJECT... [MODIFIERS] } and its kin; light sources inside belong to the scene. A child may
+// be the bare name of a declared object, as in POV-Ray.
 Shape Parser::parseCsg() {
     const Token keyword = take();
     expect(TokenKind::LeftBrace, ("after '" + keyword.text + "'").c_str());
@@ -364,7 +406,7 @@ Shape Parser::parseCsg() {
     }
     for (;;) {
         const Token& next = peek();
-        if (beginsObject(next)) csg.children.push_back(parseObject());
+        if (beginsObjectOrName(next)) csg.children.push_back(parseObjectOrName());
         else if (next.is(Keyword::LightSource)) scene_.lights.push_back(parseLightSource());
         else break;
     }

@@ -67,20 +67,24 @@ private:
     // ---- Statements (parser.cpp)
     void parseStatement();
     void parseCamera();  // camera.cpp
-    void parseMeshCamera(MeshCameraSetup& mesh);
+    void parseMeshCamera(MeshCameraSetup& mesh, const Token& keyword);
     LightSource parseLightSource();  // lights.cpp
     void parseLightPhotons(LightPhotons& photons);
-    SceneObject parseObject();
+    // `rule`, if given, reads the shape whatever its keyword (a mesh_camera reads mesh2 as a mesh).
+    SceneObject parseObject(Shape (Parser::*rule)() = nullptr);
     void parseBackground();
     void parseGlobalSettings();
     bool beginsObject(const Token& token) const;
-    // Where POV-Ray reads "an object" (a statement, looks_like, clipped_by), the name of a declared
-    // object will do as well as `object { Name }`; a CSG's children must be written out.
+    // Where POV-Ray reads "an object" (a statement, looks_like, clipped_by, a CSG's child), the name of
+    // a declared object will do as well as `object { Name }`.
     bool beginsObjectOrName(const Token& token) const;
     SceneObject parseObjectOrName();
     // Puts an object in the scene; a union's children go in one by one.
     void addToScene(SceneObject object);
     Shape parseCsg();
+    // `sphere { Name ...`: a copy of the declared object Name, the shape keyword and '{' read.
+    std::optional<SceneObject> acceptObjectCopy();
+    bool nextIsDeclaredObject();  // the next token names a declared object, or an array of them
     // Colour keywords start a colour only where POV-Ray reads a colour or a #declare's value, never
     // inside an expression: `C + rgb 1` is an error, and `rgb` takes the whole expression after it.
     static bool beginsColor(Keyword keyword);
