@@ -202,13 +202,33 @@ SceneObject Parser::parseObjectOrName() {
 }
 
 void Parser::addToScene(SceneObject object) {
+    releaseLights(object, Transform{});
+    placeInScene(std::move(object));
+}
+
+// POV-Ray lights the scene with every light source in a CSG put in it, moved as the CSG is. A light
+// group keeps its lights; until the renderer draws light groups, copies of them light everything.
+void Parser::releaseLights(SceneObject& object, const Transform& outer) {
+    auto* csg = std::get_if<Csg>(&object.shape);
+    if (!csg) return;
+    const Transform toWorld = object.transform.then(outer);
+    for (SceneObject& child : csg->children) releaseLights(child, toWorld);
+    for (LightSource light : csg->lights) {
+        transformLight(light, toWorld);
+        scene_.lights.push_back(std::move(light));
+    }
+    if (!csg->lightGroup) csg->lights.clear();
+}
+
+void Parser::placeInScene(SceneObject object) {
     // A union is drawn as its children, each moved by the union's transformation and, where it has
     // none of its own, wearing the union's texture. Other CSG stays whole: it needs the children's
     // insides; so does a union that is clipped, inverted or has an interior texture, which would look
-    // different split up. (bounded_by only helps find the object: splitting drops it unseen.)
+    // different split up, and a light group, whose lights are its own. (bounded_by only helps find the
+    // object: splitting drops it unseen.)
     auto* csg = std::get_if<Csg>(&object.shape);
     const bool keepWhole = !object.clippedBy.empty() || object.inverse || object.interiorTexture.has_value();
-    if (!csg || csg->kind != CsgKind::Union || keepWhole) {
+    if (!csg || csg->kind != CsgKind::Union || csg->lightGroup || keepWhole) {
         scene_.objects.push_back(std::move(object));
         return;
     }
@@ -227,7 +247,8 @@ void Parser::addToScene(SceneObject object) {
         child.noImage = child.noImage || object.noImage;
         child.noReflection = child.noReflection || object.noReflection;
         child.doubleIlluminate = child.doubleIlluminate || object.doubleIlluminate;
-        addToScene(std::move(child));
+        child.noRadiosity = child.noRadiosity || object.noRadiosity;
+        placeInScene(std::move(child));
     }
 }
 
@@ -319,14 +340,15 @@ SceneObject Parser::parseObject(ShapeRule forcedRule) {
         if (!name.is(TokenKind::Identifier)) unexpected(name, "the name of a declared object");
         const Value value = parseIdentifierValue(name, false);  // Objects[I] as well
         if (const LightSource* light = declared<LightSource>(value)) {
-            // object { Light } puts the light in the scene, moved by the object's transformations.
-            LightSource copy = *light;
+            // object { Light }: the light, moved by the object's transformations, as an empty CSG
+            // holding it, which hands it to the scene when it is put there.
+            Csg holder;
+            holder.lights.push_back(*light);
             Transform transform;
             while (parseTransformItem(transform)) {}
             expect(TokenKind::RightBrace, "to close the object");
-            transformLight(copy, transform);
-            scene_.lights.push_back(copy);
-            object.shape = Csg{};
+            transformLight(holder.lights.back(), transform);
+            object.shape = std::move(holder);
             return object;
         }
         const SceneObject* base = declared<SceneObject>(value);
@@ -334,8 +356,8 @@ SceneObject Parser::parseObject(ShapeRule forcedRule) {
         object = *base;
         break;
     }
+    case Keyword::LightGroup: return parseLightGroup();
     case Keyword::Union: case Keyword::Merge: case Keyword::Intersection: case Keyword::Difference:
-    case Keyword::LightGroup:
         if (auto copy = acceptObjectCopy()) {
             object = std::move(*copy);
             break;
@@ -407,10 +429,44 @@ Shape Parser::parseCsg() {
     for (;;) {
         const Token& next = peek();
         if (beginsObjectOrName(next)) csg.children.push_back(parseObjectOrName());
-        else if (next.is(Keyword::LightSource)) scene_.lights.push_back(parseLightSource());
+        else if (next.is(Keyword::LightSource)) csg.lights.push_back(parseLightSource());
         else break;
     }
     return csg;
+}
+
+// light_group { OBJECT|LIGHT... [TRANSFORMATION|global_lights [B]|photons { }]... }: a union whose
+// lights light its children only. It takes no other modifier, and no `light_group { Name }` copy: a
+// name is a child.
+SceneObject Parser::parseLightGroup() {
+    const Token keyword = take();
+    expect(TokenKind::LeftBrace, "after 'light_group'");
+    SceneObject object;
+    object.texture = defaultTexture_;
+    Csg group;
+    group.lightGroup = true;
+    for (;;) {
+        const Token& next = peek();
+        if (beginsObjectOrName(next)) group.children.push_back(parseObjectOrName());
+        else if (next.is(Keyword::LightSource)) group.lights.push_back(parseLightSource());
+        else break;
+    }
+    for (;;) {
+        Transform step;
+        if (parseTransformItem(step)) {
+            moveObject(object, step);
+        } else if (accept(Keyword::GlobalLights)) {
+            group.globalLights = (beginsFloat(peekOperator()) ? parseFloat() : 1.0) > 0.5;
+        } else if (peek().is(Keyword::Photons)) {
+            parseObjectPhotons(object.photons);
+        } else {
+            break;
+        }
+    }
+    expect(TokenKind::RightBrace, "to close the light_group");
+    object.shape = std::move(group);
+    notRendered(keyword.location, "light_group");
+    return object;
 }
 
 bool Parser::parseTransformItem(Transform& transform) {
@@ -500,6 +556,7 @@ void Parser::parseObjectModifiers(SceneObject& object) {
         case Keyword::NoImage: take(); object.noImage = true; break;
         case Keyword::NoReflection: take(); object.noReflection = true; break;
         case Keyword::DoubleIlluminate: take(); object.doubleIlluminate = true; break;
+        case Keyword::NoRadiosity: take(); object.noRadiosity = parseOptionalSwitch(); break;
         case Keyword::Hollow: {
             take();
             object.hollow = beginsFloat(peekOperator()) ? parseCondition() : true;

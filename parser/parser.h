@@ -79,9 +79,13 @@ private:
     // a declared object will do as well as `object { Name }`.
     bool beginsObjectOrName(const Token& token) const;
     SceneObject parseObjectOrName();
-    // Puts an object in the scene; a union's children go in one by one.
+    // Puts an object in the scene; a union's children go in one by one, and the light sources in it
+    // join the scene's.
     void addToScene(SceneObject object);
+    void releaseLights(SceneObject& object, const Transform& outer);
+    void placeInScene(SceneObject object);
     Shape parseCsg();
+    SceneObject parseLightGroup();
     // `sphere { Name ...`: a copy of the declared object Name, the shape keyword and '{' read.
     std::optional<SceneObject> acceptObjectCopy();
     bool nextIsDeclaredObject();  // the next token names a declared object, or an array of them

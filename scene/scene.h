@@ -42,6 +42,7 @@ struct SceneObject {
     bool noImage = false;
     bool noReflection = false;
     bool doubleIlluminate = false;
+    bool noRadiosity = false;  // unseen by radiosity's rays
     bool hollow = false;
     bool cutawayTextures = false;  // intersection and difference: the cut faces wear the children's textures
     bool uvMapping = false;  // uv_mapping: textures follow the surface's uv coordinates

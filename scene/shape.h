@@ -8,6 +8,7 @@
 #include "scene/blob.h"
 #include "scene/height_field.h"
 #include "scene/implicit.h"
+#include "scene/light.h"
 #include "scene/mesh.h"
 #include "scene/text.h"
 
@@ -168,11 +169,17 @@ struct SphereSweep {
 };
 
 // union, merge, intersection, difference. A union's children are drawn as they are; the others need
-// each child's inside, which the renderer does not have yet.
+// each child's inside, which the renderer does not have yet. light_group is a union of its own kind.
 enum class CsgKind { Union, Merge, Intersection, Difference };
 struct Csg {
     CsgKind kind = CsgKind::Union;
     std::vector<SceneObject> children;
+    // Light sources written among the children, in the CSG's own space. When a CSG is put in the scene,
+    // the parser moves its lights (and its children's) into the scene's, placed as the CSG is; only a
+    // light group keeps its own, which light its children alone.
+    std::vector<LightSource> lights;
+    bool lightGroup = false;
+    bool globalLights = false;  // light_group's global_lights: the scene's lights reach its children too
     bool splitUnion = true;  // split_union off: a union drawn as one object (for photons)
 };
 
