@@ -666,9 +666,18 @@ Shape Parser::parseText() {
     const Token keyword = beginShape();
     Text text;
     const Token kind = take();
-    if (!kind.is(Keyword::Ttf)) unexpected(kind, "'ttf'");
     const Token fontToken = peek();
-    text.font = parseString();
+    if (kind.is(Keyword::Ttf)) {
+        text.font = parseString();
+    } else if (kind.is(Keyword::Internal)) {
+        // `internal N`: POV-Ray 3.7's built-in fonts, copies of these files of its include folder;
+        // a number out of range means the first.
+        static constexpr const char* builtIn[] = {"povlogo.ttf", "timrom.ttf", "cyrvetic.ttf", "crystal.ttf"};
+        const int number = int(parseFloat());
+        text.font = builtIn[number >= 0 && number < int(std::size(builtIn)) ? number : 0];
+    } else {
+        unexpected(kind, "'ttf' or 'internal'");
+    }
     acceptComma();
     // As POV-Ray: the name as written, else with ".ttf" appended. POV-Ray stops at a font it cannot
     // find; povtrace keeps the text (without glyphs) and warns, so that the rest of the scene renders.
