@@ -72,18 +72,21 @@ void Parser::executeDirective() {
 // ---------------------------------------------------------------------------------------------------
 // Identifiers
 
+// POV-Ray reads a float, vector or colour's ';' (required from 3.5 on), then for any value one more
+// optional ';': `#declare A = 1;;` is fine, `#declare S = "s";;` is not. The second one is what ends
+// `#local V = Macro();` when the macro's body is `Value;`.
 void Parser::endDeclaration(const Value& value) {
-    if (peekOperator().is(TokenKind::Semicolon)) {
-        takeRaw();
-        return;
+    if (value.isNumeric()) {
+        if (peekOperator().is(TokenKind::Semicolon)) takeRaw();
+        else if (scene_.languageVersion >= 3.5)
+            throw SceneError(peekOperator().location, "a #declare of a float, vector or colour needs ';' at its end "
+                                                      "(since #version 3.5), found " + describe(peekOperator()));
     }
-    // From 3.5 on a number needs its ';', which ends the expression: the language stays unambiguous.
-    if (value.isNumeric() && scene_.languageVersion >= 3.5)
-        throw SceneError(peekOperator().location, "a #declare of a float, vector or colour needs ';' at its end "
-                                                  "(since #version 3.5), found " + describe(peekOperator()));
+    if (peekOperator().is(TokenKind::Semicolon)) takeRaw();
 }
 
 void Parser::directiveDeclare(const Token& directive, bool isLocal) {
+    const std::size_t scope = symbols_.depth();
     // #declare deprecated [once] ["message"] Name = ...: the warning for later uses is not given yet.
     if (peekRaw().is(Keyword::Deprecated)) {
         takeRaw();
@@ -125,7 +128,7 @@ void Parser::directiveDeclare(const Token& directive, bool isLocal) {
     Symbol symbol;
     symbol.value = parseRValue();
     endDeclaration(*symbol.value);
-    if (isLocal) symbols_.local(name.text, std::move(symbol));
+    if (isLocal) symbols_.local(name.text, std::move(symbol), scope);
     else symbols_.declare(name.text, std::move(symbol));
 }
 

@@ -350,28 +350,31 @@ void Parser::setArrayElement(ArrayValue& array, std::size_t index, Value value, 
 Value Parser::parseIdentifierValue(const Token& name, bool copyArrays) {
     const Symbol* symbol = symbols_.lookup(name.text);
     if (!symbol || !symbol->value) undeclared(name);
-    const Value* value = &*symbol->value;
-    // Subscripts select elements, through arrays of arrays too: A[i][j], Outer[1][2].
-    while (value->kind() == Value::Kind::Array && peekOperator().is(TokenKind::LeftBracket)) {
-        const ArrayValue& array = *value->array();
+    // Held by value: the element's index expressions may run macros that #undef or redeclare it.
+    Value value = *symbol->value;
+    // Subscripts select elements, through arrays of arrays too: A[i][j], Outer[1][2]. The '[' must
+    // follow the name itself, as POV-Ray's tokenizer sees it: a macro ending in `A` returns its array
+    // A, and `Macro()[1]` is an error.
+    while (value.kind() == Value::Kind::Array && peekRaw().is(TokenKind::LeftBracket)) {
+        const std::shared_ptr<ArrayValue> array = value.array();
         std::size_t index = 0;
-        for (std::size_t d = 0; d < array.dimensions.size(); ++d) {
+        for (std::size_t d = 0; d < array->dimensions.size(); ++d) {
             expect(TokenKind::LeftBracket, "for the next array index");
             const SourceLocation subscript = peek().location;
             const double i = std::floor(parseFloat() + 1e-9);
             expect(TokenKind::RightBracket, "to close the array index");
-            if (i < 0 || i >= array.dimensions[d])
+            if (i < 0 || i >= array->dimensions[d])
                 throw SceneError(subscript, "array index " + std::to_string(long(i)) + " is out of range 0 to " +
-                                                std::to_string(array.dimensions[d] - 1));
-            index = index * array.dimensions[d] + std::size_t(i);
+                                                std::to_string(array->dimensions[d] - 1));
+            index = index * array->dimensions[d] + std::size_t(i);
         }
-        if (!array.elements[index])
+        if (!array->elements[index])
             throw SceneError(name.location, "element of array '" + name.text + "' is not initialised");
-        value = &*array.elements[index];
+        value = *array->elements[index];
     }
     // A whole array is a value: `#declare B = A;` copies it.
-    if (value->kind() == Value::Kind::Array && copyArrays) return Value(std::make_shared<ArrayValue>(*value->array()));
-    return *value;
+    if (value.kind() == Value::Kind::Array && copyArrays) return Value(std::make_shared<ArrayValue>(*value.array()));
+    return value;
 }
 
 Value Parser::parseArrayDeclaration() {

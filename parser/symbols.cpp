@@ -20,8 +20,8 @@ void SymbolTable::declare(const std::string& name, Symbol symbol) {
     scopes_.front()[name] = std::make_shared<Symbol>(std::move(symbol));
 }
 
-void SymbolTable::local(const std::string& name, Symbol symbol) {
-    auto& scope = scopes_.back();
+void SymbolTable::local(const std::string& name, Symbol symbol, std::size_t depth) {
+    auto& scope = scopes_[std::clamp<std::size_t>(depth, 1, scopes_.size()) - 1];
     const auto found = scope.find(name);
     if (found != scope.end()) *found->second = std::move(symbol);
     else scope[name] = std::make_shared<Symbol>(std::move(symbol));

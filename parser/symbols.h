@@ -50,7 +50,9 @@ public:
     }
 
     void declare(const std::string& name, Symbol symbol);  // #declare
-    void local(const std::string& name, Symbol symbol);    // #local
+    // #local, in the scope `depth` deep (1: global): the one open when the directive began, which the
+    // value's macro calls may have left by the time it ends (`#local V = Macro()` reads the macro's ';').
+    void local(const std::string& name, Symbol symbol, std::size_t depth);
     // Binds `name` in the innermost scope to an existing slot (a by-reference macro parameter).
     void bind(const std::string& name, SymbolSlot slot);
     // Removes the visible definition of `name`; false if there was none.
