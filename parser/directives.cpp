@@ -86,7 +86,7 @@ void Parser::endDeclaration(const Value& value) {
 }
 
 void Parser::directiveDeclare(const Token& directive, bool isLocal) {
-    const std::size_t scope = symbols_.depth();
+    const SymbolTable::ScopeId scope = symbols_.currentScope();
     // #declare deprecated [once] ["message"] Name = ...: the warning for later uses is not given yet.
     if (peekRaw().is(Keyword::Deprecated)) {
         takeRaw();

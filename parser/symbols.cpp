@@ -6,8 +6,8 @@ namespace povtrace {
 
 SymbolSlot SymbolTable::find(const std::string& name) const {
     for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope) {
-        const auto found = scope->find(name);
-        if (found != scope->end()) return found->second;
+        const auto found = scope->names.find(name);
+        if (found != scope->names.end()) return found->second;
     }
     return nullptr;
 }
@@ -17,24 +17,25 @@ void SymbolTable::declare(const std::string& name, Symbol symbol) {
         *slot = std::move(symbol);
         return;
     }
-    scopes_.front()[name] = std::make_shared<Symbol>(std::move(symbol));
+    scopes_.front().names[name] = std::make_shared<Symbol>(std::move(symbol));
 }
 
-void SymbolTable::local(const std::string& name, Symbol symbol, std::size_t depth) {
-    auto& scope = scopes_[std::clamp<std::size_t>(depth, 1, scopes_.size()) - 1];
-    const auto found = scope.find(name);
-    if (found != scope.end()) *found->second = std::move(symbol);
-    else scope[name] = std::make_shared<Symbol>(std::move(symbol));
+void SymbolTable::local(const std::string& name, Symbol symbol, ScopeId id) {
+    if (id.depth < 1 || id.depth > scopes_.size() || scopes_[id.depth - 1].serial != id.serial) return;
+    auto& names = scopes_[id.depth - 1].names;
+    const auto found = names.find(name);
+    if (found != names.end()) *found->second = std::move(symbol);
+    else names[name] = std::make_shared<Symbol>(std::move(symbol));
 }
 
-void SymbolTable::bind(const std::string& name, SymbolSlot slot) { scopes_.back()[name] = std::move(slot); }
+void SymbolTable::bind(const std::string& name, SymbolSlot slot) { scopes_.back().names[name] = std::move(slot); }
 
 bool SymbolTable::undefine(const std::string& name) {
     for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope) {
-        const auto found = scope->find(name);
-        if (found != scope->end()) {
+        const auto found = scope->names.find(name);
+        if (found != scope->names.end()) {
             const bool wasDefined = found->second->defined();
-            scope->erase(found);
+            scope->names.erase(found);
             return wasDefined;
         }
     }
@@ -44,7 +45,7 @@ bool SymbolTable::undefine(const std::string& name) {
 std::vector<std::string> SymbolTable::visibleNames() const {
     std::vector<std::string> names;
     for (const auto& scope : scopes_)
-        for (const auto& [name, slot] : scope)
+        for (const auto& [name, slot] : scope.names)
             if (slot->defined()) names.push_back(name);
     return names;
 }

@@ -40,7 +40,7 @@ using SymbolSlot = std::shared_ptr<Symbol>;
 
 class SymbolTable {
 public:
-    SymbolTable() { scopes_.emplace_back(); }
+    SymbolTable() { openScope(); }
 
     // The visible slot for `name`, innermost scope first; nullptr if none.
     SymbolSlot find(const std::string& name) const;
@@ -50,15 +50,23 @@ public:
     }
 
     void declare(const std::string& name, Symbol symbol);  // #declare
-    // #local, in the scope `depth` deep (1: global): the one open when the directive began, which the
-    // value's macro calls may have left by the time it ends (`#local V = Macro()` reads the macro's ';').
-    void local(const std::string& name, Symbol symbol, std::size_t depth);
+    // A scope, as long as it stays open: a later scope at the same depth is another one.
+    struct ScopeId {
+        std::size_t depth = 0;
+        unsigned long serial = 0;
+    };
+    ScopeId currentScope() const { return {scopes_.size(), scopes_.back().serial}; }
+    // #local, in `scope`: the one open when the directive began, which the value's macro calls may
+    // have left by the time it ends (`#local V = Macro()` reads the macro's ';'). If that scope has
+    // closed meanwhile (an include file's last `#local X = Value` ends with the file), the symbol goes
+    // with it, as in POV-Ray.
+    void local(const std::string& name, Symbol symbol, ScopeId scope);
     // Binds `name` in the innermost scope to an existing slot (a by-reference macro parameter).
     void bind(const std::string& name, SymbolSlot slot);
     // Removes the visible definition of `name`; false if there was none.
     bool undefine(const std::string& name);
 
-    void openScope() { scopes_.emplace_back(); }
+    void openScope() { scopes_.push_back({{}, ++serials_}); }
     void closeScope() {
         if (scopes_.size() > 1) scopes_.pop_back();
     }
@@ -68,8 +76,12 @@ public:
     std::vector<std::string> visibleNames() const;
 
 private:
-    using Scope = std::unordered_map<std::string, SymbolSlot>;
+    struct Scope {
+        std::unordered_map<std::string, SymbolSlot> names;
+        unsigned long serial = 0;
+    };
     std::vector<Scope> scopes_;
+    unsigned long serials_ = 0;
 };
 
 // The visible name closest to `name` by edit distance, if one is close enough to be a likely typo.
