@@ -14,8 +14,6 @@ DebugStream::DebugStream(const std::filesystem::path& file, bool console) : cons
     toFile_ = true;
 }
 
-DebugStream::~DebugStream() { finish(); }
-
 void DebugStream::print(std::string_view text) {
     if (console_) std::cerr << text << std::flush;
     if (!toFile_) return;
@@ -46,13 +44,6 @@ void DebugStream::writeCompleteLines() {
         ++i;
     }
     pending_.erase(0, lineStart);
-    file_.flush();
-}
-
-void DebugStream::finish() {
-    if (!toFile_ || pending_.empty()) return;
-    file_ << pending_ << '\n';
-    pending_.clear();
     file_.flush();
 }
 

@@ -2,7 +2,7 @@
 // The #debug stream (#debug, #render and #statistics text): verbatim on the console as the scene
 // parses, and, with +GD, into a file the way POV-Ray's text streams write it — in whole lines,
 // wrapped at 80 columns (at a blank in the line's last quarter where there is one), '\r' taken as a
-// line break, and an unfinished last line ended when the render ends.
+// line break. An unfinished last line never reaches the file.
 
 #include <filesystem>
 #include <fstream>
@@ -15,13 +15,10 @@ class DebugStream {
 public:
     // `file` empty: no file. Throws std::runtime_error when the file cannot be written.
     DebugStream(const std::filesystem::path& file, bool console);
-    ~DebugStream();
     DebugStream(const DebugStream&) = delete;
     DebugStream& operator=(const DebugStream&) = delete;
 
     void print(std::string_view text);
-    // Writes out an unfinished last line.
-    void finish();
 
 private:
     void writeCompleteLines();
@@ -30,7 +27,7 @@ private:
     std::ofstream file_;
     bool toFile_ = false;
     bool console_ = true;
-    std::string pending_;  // text not yet written to the file: the start of a line
+    std::string pending_;  // text not yet written to the file: the start of a line, perhaps never ended
 };
 
 }  // namespace povtrace

@@ -33,7 +33,9 @@ TEST(DebugStream, LinesAsGiven) {
 
 TEST(DebugStream, CarriageReturnIsALineBreak) { EXPECT_EQ(written({"tail\n", "\r\n", "after\n"}), "tail\n\n\nafter\n"); }
 
-TEST(DebugStream, AnUnfinishedLastLineIsEnded) { EXPECT_EQ(written({"end"}), "end\n"); }
+// Not after a parse error, a #warning or a rendered frame either, nor across animation frames: the
+// portfolio scenes' last "\nGenerated the file: ..." is not in POV-Ray's file.
+TEST(DebugStream, AnUnfinishedLastLineIsNotWritten) { EXPECT_EQ(written({"whole\n", "end"}), "whole\n"); }
 
 TEST(DebugStream, LongLinesWrapAtEightyColumns) {
     const std::string as(145, 'a');
