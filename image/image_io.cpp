@@ -73,7 +73,10 @@ void writeImage(const std::filesystem::path& path, const Image& image, const Wri
     for (std::size_t i = 0; i < image.pixels.size(); ++i) {
         const glm::vec4& p = image.pixels[i];
         for (int c = 0; c < 3; ++c) {
+            // Pictures hold colour multiplied by alpha; files get it divided out again, as POV-Ray
+            // writes them (and black where nothing is opaque).
             double v = p[c];
+            if (alpha) v = p.a > 0.0f ? v / p.a : 0.0;
             if (!floating) {
                 v = std::clamp(encode(settings.encoding, std::clamp(v, 0.0, 1.0)), 0.0, 1.0);
                 v = std::floor(v * maxValue + 0.5) / maxValue;
@@ -86,7 +89,10 @@ void writeImage(const std::filesystem::path& path, const Image& image, const Wri
     OIIO::TypeDesc fileType = floating ? OIIO::TypeDesc::FLOAT : (bits > 8 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
     if (settings.format == FileFormat::Exr) fileType = OIIO::TypeDesc::HALF;
     OIIO::ImageSpec spec(image.width, image.height, channels, fileType);
-    if (alpha) spec.alpha_channel = 3;
+    if (alpha) {
+        spec.alpha_channel = 3;
+        spec.attribute("oiio:UnassociatedAlpha", 1);  // the values above are divided by alpha already
+    }
     if (!floating && bits != 8 && bits != 16) spec.attribute("oiio:BitsPerSample", bits);
     if (settings.format == FileFormat::CompressedTga) spec.attribute("compression", "rle");
     else if (settings.format == FileFormat::Tga) spec.attribute("compression", "none");

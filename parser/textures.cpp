@@ -8,6 +8,7 @@
 #include "image/image_io.h"
 #include "parser/array.h"
 #include "scene/texture_transform.h"
+#include "texture/normal_perturbation.h"
 #include "texture/pattern_value.h"
 #include "texture/pigment_color.h"
 
@@ -1087,7 +1088,7 @@ void Parser::parseNormalBody(Normal& normal) {
         break;
     }
     checkPattern(normal.pattern, start, !std::holds_alternative<std::monostate>(normal.map));
-    notRendered(start, "normal");
+    if (std::string part = unevaluatedPart(normal); !part.empty()) notRendered(start, "normal " + part);
 }
 
 // ---------------------------------------------------------------------------------------------------

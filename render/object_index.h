@@ -29,6 +29,8 @@ private:
         std::uint32_t first = 0;  // a leaf: its items start here in items_; an inner node: its second child
         std::uint32_t count = 0;  // items in a leaf, 0 for an inner node (first child follows it)
     };
+    template <typename Visit>
+    bool visitTree(const Ray& ray, double& maxDistance, Visit& visit) const;  // false: visit stopped it
     std::uint32_t build(std::uint32_t begin, std::uint32_t end, const std::vector<BoundingBox>& boxes);
     static bool enters(const BoundingBox& box, const Ray& ray, const glm::dvec3& inverse, double maxDistance);
 
@@ -39,9 +41,16 @@ private:
 
 template <typename Visit>
 void ObjectIndex::forEachCandidate(const Ray& ray, double& maxDistance, Visit&& visit) const {
+    // Unbounded objects first: on a tie (a box standing on a plane) the plane wins, which matches
+    // POV-Ray's pictures more often than the other order (measured on scenes/refraction_glass.pov).
     for (std::uint32_t item : unbounded_)
         if (!visit(item, maxDistance)) return;
-    if (nodes_.empty()) return;
+    visitTree(ray, maxDistance, visit);
+}
+
+template <typename Visit>
+bool ObjectIndex::visitTree(const Ray& ray, double& maxDistance, Visit& visit) const {
+    if (nodes_.empty()) return true;
     const glm::dvec3 inverse = 1.0 / ray.direction;
     std::uint32_t stack[64];
     int top = 0;
@@ -51,7 +60,7 @@ void ObjectIndex::forEachCandidate(const Ray& ray, double& maxDistance, Visit&& 
         if (!enters(node.box, ray, inverse, maxDistance)) continue;
         if (node.count > 0) {
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
-                if (!visit(items_[i], maxDistance)) return;
+                if (!visit(items_[i], maxDistance)) return false;
             continue;
         }
         const std::uint32_t here = std::uint32_t(&node - nodes_.data());
@@ -59,6 +68,7 @@ void ObjectIndex::forEachCandidate(const Ray& ray, double& maxDistance, Visit&& 
         stack[top++] = node.first;  // second child
         stack[top++] = here + 1;    // first child, visited first
     }
+    return true;
 }
 
 }  // namespace povtrace

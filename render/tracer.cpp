@@ -5,6 +5,7 @@
 #include "render/gamma.h"
 #include "render/light_ray.h"
 #include "texture/blend_search.h"
+#include "texture/normal_perturbation.h"
 #include "texture/pattern_value.h"
 #include "texture/pigment_color.h"
 
@@ -115,6 +116,7 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
     const GammaPolicy gamma = gammaPolicy(scene);
     lookup_.gammaHandling = gamma.enabled;
     lookup_.workingGamma = gamma.workingGamma;
+    lookup_.noiseGenerator = scene.globals.noiseGenerator.value_or(scene.languageVersion < 3.5 ? 1 : 2);
 }
 
 namespace {
@@ -180,10 +182,9 @@ Tracer::Radiance Tracer::background(const RayState& state) const {
         if (state.alphaBackground) return {glm::dvec3(0.0), 1.0};
         return {bg.rgb, bg.transmit};
     }
-    // 3.7 treats the background as one more clear layer behind everything; without an alpha channel
-    // its filter and transmit are ignored.
-    Color c = bg;
-    if (!state.alphaBackground) c.filter = c.transmit = 0.0;
+    // 3.7 treats the background as one more clear layer behind everything: its filter and transmit
+    // darken it even without an alpha channel (measured on POV-Ray 3.7.0.10).
+    const Color& c = bg;
     Radiance r;
     r.rgb = c.rgb * opacity(c, scene_.languageVersion);
     r.transmit = std::min(1.0, std::fabs(greyscale(transmittance(c))));
@@ -233,11 +234,12 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
     glm::dvec3 filter(1.0);  // what of the light from behind gets through the layers so far
     double clearness = 1.0;
     const std::vector<const Texture*> layers = layersTopFirst(texture);
-    const glm::dvec3 topNormal = rawNormal;  // no normal perturbation yet: every layer's normal is the surface's
+    glm::dvec3 topNormal = rawNormal;
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
         const Finish& finish = layer->finish;
-        const glm::dvec3 normal = rawNormal;
+        const glm::dvec3 normal = layer->normal ? perturbedNormal(*layer->normal, point, rawNormal, lookup_) : rawNormal;
+        if (layer == layers.front()) topNormal = normal;
         const Color pigment = pigmentColor(layer->pigment, point, lookup_);
 
         const double cosIncidence = -glm::dot(ray.direction, normal);

@@ -62,7 +62,7 @@ struct Scene {
     Camera camera;
     std::vector<LightSource> lights;
     std::vector<SceneObject> objects;
-    Color background;  // black, fully opaque
+    Color background{glm::dvec3(0.0), 0.0, 1.0};  // POV-Ray's: black and fully transparent
     std::vector<Media> atmosphere;  // media { } outside any object
     GlobalSettings globals;
     // The language version in effect at the end of parsing: #version, or 3.62 when the scene never says.

@@ -12,6 +12,7 @@ add_executable(povtrace_unit_tests
   geometry_test.cpp
   finish_terms_test.cpp
   pattern_test.cpp
+  normal_perturbation_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_texture povtrace_options
   povtrace_app GTest::gtest_main)
@@ -86,6 +87,14 @@ foreach(scene ${reference_scenes})
   endforeach()
 endforeach()
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/reference)
+
+# The picture must not depend on the thread count (blocks are rendered independently; caches are
+# per thread): scenes with reflection, refraction, area lights and filtered shadows, 1 against 3 threads.
+foreach(scene reflection_forms refraction_glass filtered_shadows lights_spot_fade)
+  add_test(NAME threads.${scene}
+    COMMAND ${CMAKE_COMMAND} -DPOVTRACE=$<TARGET_FILE:povtrace> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/${scene}.pov
+      -DOUT=${CMAKE_BINARY_DIR}/reference/${scene} -P ${CMAKE_CURRENT_SOURCE_DIR}/same_picture_any_threads.cmake)
+endforeach()
 
 # ---------------------------------------------------------------------------------------------------
 # Conformance ratchet: every scene of Debian's povray-examples through povtrace and `povtrace compare`

@@ -7,6 +7,7 @@ add_library(povtrace_texture STATIC
   image_lookup.cpp
   noise_patterns.cpp
   pattern_random.cpp
+  normal_perturbation.cpp
   pattern_value.cpp
   pigment_color.cpp
   shape_patterns.cpp

@@ -1,0 +1,121 @@
+#include "texture/normal_perturbation.h"
+
+#include "scene/noise.h"
+#include "texture/blend_search.h"
+#include "texture/pattern_value.h"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <cmath>
+
+namespace povtrace {
+
+namespace {
+
+// The tetrahedron POV-Ray samples a pattern's slope on.
+constexpr glm::dvec3 kPyramid[4] = {{0.942809041, -0.333333333, 0.0},
+                                    {-0.471404521, -0.333333333, 0.816496581},
+                                    {-0.471404521, -0.333333333, -0.816496581},
+                                    {0.0, 1.0, 0.0}};
+
+bool hasOwnNormalFunction(PatternKind kind) {
+    return kind == PatternKind::Bumps || kind == PatternKind::Dents || kind == PatternKind::Wrinkles;
+}
+
+// Normals go into a pattern's space by the transposed matrix of each transformation, newest first,
+// and come back by the transposed inverse, oldest first (POV-Ray's Warp_Normal and UnWarp_Normal).
+// Normalising on the way in and out makes the bumps scale with the object; no_bump_scale keeps
+// their size.
+glm::dvec3 intoPatternSpace(const Pattern& pattern, glm::dvec3 n) {
+    if (!pattern.noBumpScale) n = glm::normalize(n);
+    for (auto warp = pattern.warps.warps.rbegin(); warp != pattern.warps.warps.rend(); ++warp)
+        if (const auto* t = std::get_if<TransformWarp>(&*warp)) n = glm::transpose(glm::dmat3(t->transform.matrix)) * n;
+    return pattern.noBumpScale ? n : glm::normalize(n);
+}
+
+glm::dvec3 outOfPatternSpace(const Pattern& pattern, glm::dvec3 n) {
+    for (const auto& warp : pattern.warps.warps)
+        if (const auto* t = std::get_if<TransformWarp>(&warp)) n = glm::transpose(glm::dmat3(t->transform.inverse)) * n;
+    return glm::normalize(n);
+}
+
+double hermiteCubic(double t, const glm::dvec2& a, const glm::dvec2& b) {
+    const double tt = t * t, ttt = tt * t;
+    return ttt * (a[1] + b[1] + 2.0 * (a[0] - b[0])) - tt * (2.0 * a[1] + b[1] + 3.0 * (a[0] - b[0])) + t * a[1] + a[0];
+}
+
+// A slope_map turns the pattern's value into a height along a curve of given slopes.
+double slopeMapped(double value, const SlopeMap* map) {
+    if (!map || map->entries.empty()) return value;
+    const auto neighbours = blendNeighbours(map->entries, value);
+    const glm::dvec2& current = map->entries[neighbours.second].item;
+    if (neighbours.first == neighbours.second) return current[0];
+    return hermiteCubic(blendFraction(map->entries, neighbours, value), map->entries[neighbours.first].item, current);
+}
+
+glm::dvec3 wrinkles(const glm::dvec3& p) {
+    glm::dvec3 sum(0.0);
+    double scale = 1.0;
+    for (int i = 0; i < 10; ++i, scale *= 2.0) sum += glm::abs(dnoise(p * scale) / scale);
+    return sum;
+}
+
+// The bent normal, in the pattern's space.
+glm::dvec3 bend(const Normal& normal, const glm::dvec3& local, glm::dvec3 n, const LookupSettings& settings) {
+    const Pattern& pattern = normal.pattern;
+    switch (pattern.kind) {
+    case PatternKind::Bumps: return n + normal.amount * dnoise(local);
+    case PatternKind::Dents: {
+        const double depth = noise(local, pattern.noiseGenerator != 0 ? pattern.noiseGenerator : settings.noiseGenerator);
+        return n + (depth * depth * depth * normal.amount) * dnoise(local);
+    }
+    case PatternKind::Wrinkles: return n + normal.amount * wrinkles(local);
+    default: break;
+    }
+    const double amount = normal.amount * -5.0 * (0.02 / normal.accuracy);
+    const SlopeMap* slopes = std::get_if<SlopeMap>(&normal.map);
+    for (const glm::dvec3& corner : kPyramid) {
+        const double height = slopeMapped(patternValue(pattern, local + normal.accuracy * corner), slopes);
+        n += (height * amount) * corner;
+    }
+    return n;
+}
+
+}  // namespace
+
+std::string unevaluatedPart(const Normal& normal) {
+    if (const auto* map = std::get_if<NormalMap>(&normal.map)) {
+        if (std::string part = unevaluatedPart(normal.pattern); !part.empty()) return part;
+        for (const auto& entry : map->entries)
+            if (entry.item)
+                if (std::string part = unevaluatedPart(*entry.item); !part.empty()) return part;
+        return {};
+    }
+    if (hasOwnNormalFunction(normal.pattern.kind)) return {};
+    return unevaluatedPart(normal.pattern);
+}
+
+glm::dvec3 perturbedNormal(const Normal& normal, const glm::dvec3& point, const glm::dvec3& surfaceNormal,
+                           const LookupSettings& settings) {
+    const Pattern& pattern = normal.pattern;
+    const glm::dvec3 local = patternPoint(pattern, point);
+    if (const auto* map = std::get_if<NormalMap>(&normal.map); map && !map->entries.empty()) {
+        const double value = patternValue(pattern, local);
+        const auto neighbours = blendNeighbours(map->entries, value);
+        const glm::dvec3 warped = intoPatternSpace(pattern, surfaceNormal);
+        auto entryNormal = [&](std::size_t i) {
+            const auto& item = map->entries[i].item;
+            return item ? perturbedNormal(*item, local, warped, settings) : warped;
+        };
+        glm::dvec3 n = entryNormal(neighbours.second);
+        if (neighbours.first != neighbours.second) {
+            const double w = blendFraction(map->entries, neighbours, value);
+            n = (1.0 - w) * entryNormal(neighbours.first) + w * n;
+        }
+        return outOfPatternSpace(pattern, n);
+    }
+    return outOfPatternSpace(pattern, bend(normal, local, intoPatternSpace(pattern, surfaceNormal), settings));
+}
+
+}  // namespace povtrace

@@ -1,0 +1,23 @@
+#pragma once
+// How a normal { } block bends a surface's normal, as POV-Ray 3.7's Perturb_Normal does: bumps,
+// dents and wrinkles push it along vector noise; any other pattern tilts it by the pattern's slope,
+// sampled at four points of a small tetrahedron around the hit (`accuracy` apart); a normal_map
+// blends the normals of its entries. The normal is carried into the pattern's space and back.
+
+#include "scene/normal.h"
+#include "texture/lookup_settings.h"
+
+#include <glm/vec3.hpp>
+
+#include <string>
+
+namespace povtrace {
+
+// Empty if the renderer can bend normals this way; otherwise what it cannot, for a message.
+std::string unevaluatedPart(const Normal& normal);
+
+// The bent normal at `point` (world space) of a surface whose unbent normal is `normal` (unit).
+glm::dvec3 perturbedNormal(const Normal& normal, const glm::dvec3& point, const glm::dvec3& surfaceNormal,
+                           const LookupSettings& settings);
+
+}  // namespace povtrace
