@@ -122,9 +122,9 @@ Shape Parser::parsePlane() {
     const double length = glm::length(plane.normal);
     if (length == 0) throw SceneError(normalToken.location, "degenerate plane normal");
     acceptComma();
-    // The plane is dot(p, normal) = distance with the normal as written; dividing both by the normal's
-    // length keeps that equation and leaves a unit normal.
-    plane.distance = parseFloat() / length;
+    // The distance is measured along the normal made unit length: plane { <0, 2, 0>, 1 } lies at
+    // y = 1 (found by experiment with POV-Ray's trace()).
+    plane.distance = parseFloat();
     plane.normal /= length;
     return plane;
 }
