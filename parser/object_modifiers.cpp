@@ -7,7 +7,10 @@
 
 #include "geometry/intersect.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
+#include <cmath>
 
 namespace povtrace {
 
@@ -134,6 +137,65 @@ void Parser::parseObjectPhotons(ObjectPhotons& photons) {
         photons.refraction = false;
     }
     notRendered(keyword.location, "photons");
+}
+
+// POV-Ray folds some transformations into the shape instead of keeping a matrix: a plane always; a
+// sphere's translate, rotate and uniform scale and a box's translate and scale while no matrix was
+// needed before; CSG hands every transformation on to its children (their textures move with them).
+// The arithmetic of a hit then matches POV-Ray's to the last bit, which decides which of two
+// coinciding surfaces (a box standing on a plane) a ray meets first.
+void Parser::placeShape(SceneObject& object, const Transform& step, Keyword kind) {
+    const glm::dvec3 offset(step.matrix[3]);
+    const glm::dvec3 factors(step.matrix[0][0], step.matrix[1][1], step.matrix[2][2]);
+    bool folded = false;
+    if (auto* csg = std::get_if<Csg>(&object.shape); csg && object.transform.isIdentity()) {
+        for (SceneObject& child : csg->children) moveObject(child, step, kind);
+        folded = true;
+    } else if (auto* plane = std::get_if<Plane>(&object.shape); plane && object.transform.isIdentity()) {
+        if (kind == Keyword::Translate) {
+            plane->distance += glm::dot(plane->normal, offset);
+        } else if (kind == Keyword::Rotate) {
+            plane->normal = step.direction(plane->normal);
+        } else {
+            const glm::dvec3 onPlane = step.point(plane->distance * plane->normal);
+            const glm::dvec3 normal = step.normal(plane->normal);
+            const double length = glm::length(normal);
+            plane->normal = normal / length;
+            plane->distance = kind == Keyword::Scale ? plane->distance / length : glm::dot(plane->normal, onPlane);
+        }
+        folded = true;
+    } else if (auto* sphere = std::get_if<Sphere>(&object.shape); sphere && object.transform.isIdentity()) {
+        if (kind == Keyword::Translate) {
+            sphere->center += offset;
+            folded = true;
+        } else if (kind == Keyword::Rotate) {
+            sphere->center = step.point(sphere->center);
+            folded = true;
+        } else if (kind == Keyword::Scale && factors.x == factors.y && factors.x == factors.z) {
+            sphere->center *= factors.x;
+            sphere->radius *= std::fabs(factors.x);
+            folded = true;
+        }
+    } else if (auto* box = std::get_if<Box>(&object.shape); box && object.transform.isIdentity()) {
+        if (kind == Keyword::Translate) {
+            box->minimum += offset;
+            box->maximum += offset;
+            folded = true;
+        } else if (kind == Keyword::Scale) {
+            box->minimum *= factors;
+            box->maximum *= factors;
+            for (int axis = 0; axis < 3; ++axis)
+                if (box->minimum[axis] > box->maximum[axis]) std::swap(box->minimum[axis], box->maximum[axis]);
+            folded = true;
+        }
+    }
+    if (!folded) {
+        object.transform = object.transform.then(step);
+        return;
+    }
+    // What clips or bounds the object lives in its space: it moves with the folded shape.
+    for (SceneObject& clip : object.clippedBy) placeShape(clip, step, kind);
+    for (SceneObject& bound : object.boundedBy) placeShape(bound, step, kind);
 }
 
 }  // namespace povtrace

@@ -540,8 +540,9 @@ Transform Parser::parseTransformBlock() {
 void Parser::parseObjectModifiers(SceneObject& object) {
     for (;;) {
         Transform step;
+        const Keyword kind = peek().is(TokenKind::Keyword) ? peek().keyword : Keyword::None;
         if (parseTransformItem(step)) {
-            moveObject(object, step);
+            moveObject(object, step, kind);
             continue;
         }
         if (parseAppearanceModifier(object)) continue;

@@ -198,7 +198,10 @@ private:
     // Texture, pigment, normal, finish, interior, interior_texture or material on an object.
     bool parseAppearanceModifier(SceneObject& object);
     // A transformation of an object, which moves the appearance given so far along with it.
-    void moveObject(SceneObject& object, const Transform& step);
+    // `kind`: the keyword that gave the step (translate, rotate, scale; anything else for matrix or
+    // transform), since POV-Ray folds some of them into the shape (object_modifiers.cpp).
+    void moveObject(SceneObject& object, const Transform& step, Keyword kind);
+    void placeShape(SceneObject& object, const Transform& step, Keyword kind);
     std::optional<Value> parseDeclaredAppearance();  // #declare X = pigment { } and the like
     // The identifier at the next token if it names a T (an array element is checked once subscripted).
     template <typename T>

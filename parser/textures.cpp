@@ -1653,8 +1653,8 @@ bool Parser::parseAppearanceModifier(SceneObject& object) {
 }
 
 // A transformation of an object moves its appearance too: the textures given so far and its interior.
-void Parser::moveObject(SceneObject& object, const Transform& step) {
-    object.transform = object.transform.then(step);
+void Parser::moveObject(SceneObject& object, const Transform& step, Keyword kind) {
+    placeShape(object, step, kind);
     if (object.hasTexture) transformTexture(object.texture, step);
     if (object.interiorTexture) transformTexture(*object.interiorTexture, step);
     if (object.interior) transformInterior(*object.interior, step);
