@@ -150,6 +150,7 @@ void Parser::placeShape(SceneObject& object, const Transform& step, Keyword kind
     bool folded = false;
     if (auto* csg = std::get_if<Csg>(&object.shape); csg && object.transform.isIdentity()) {
         for (SceneObject& child : csg->children) moveObject(child, step, kind);
+        for (LightSource& light : csg->lights) transformLight(light, step);
         folded = true;
     } else if (auto* plane = std::get_if<Plane>(&object.shape); plane && object.transform.isIdentity()) {
         if (kind == Keyword::Translate) {

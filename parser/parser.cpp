@@ -454,7 +454,8 @@ SceneObject Parser::parseLightGroup() {
     for (;;) {
         Transform step;
         if (parseTransformItem(step)) {
-            moveObject(object, step);
+            // Kept as a transformation (the group's shape is set below): its lights move with it.
+            moveObject(object, step, Keyword::None);
         } else if (accept(Keyword::GlobalLights)) {
             group.globalLights = (beginsFloat(peekOperator()) ? parseFloat() : 1.0) > 0.5;
         } else if (peek().is(Keyword::Photons)) {
