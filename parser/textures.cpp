@@ -17,6 +17,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 namespace povtrace {
 
@@ -106,6 +108,34 @@ constexpr ImageExtension kImageExtensions[] = {
     {"gif", "gif"}, {"iff", "iff"}, {"tif", "tiff"}, {"tiff", "tiff"}, {"bmp", "bmp"}, {"exr", "exr"},
     {"hdr", "hdr"},
 };
+
+// A df3 file: three big-endian 16-bit sizes, then the values, x fastest, each of 1, 2 or 4 big-endian
+// bytes as the file's length implies. Null when the length fits none.
+std::shared_ptr<const DensityGrid> readDensityGrid(std::istream& in) {
+    const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (bytes.size() < 6) return nullptr;
+    auto grid = std::make_shared<DensityGrid>();
+    grid->sizeX = bytes[0] << 8 | bytes[1];
+    grid->sizeY = bytes[2] << 8 | bytes[3];
+    grid->sizeZ = bytes[4] << 8 | bytes[5];
+    const std::size_t count = std::size_t(grid->sizeX) * std::size_t(grid->sizeY) * std::size_t(grid->sizeZ);
+    const std::size_t length = bytes.size() - 6;
+    std::size_t width = 0;
+    for (std::size_t w : {4, 2, 1}) {
+        if (count * w != length) continue;
+        width = w;
+        break;
+    }
+    if (width == 0) return nullptr;
+    grid->maximum = width == 4 ? 4294967295.0 : width == 2 ? 65535.0 : 255.0;
+    grid->values.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        std::uint32_t v = 0;
+        for (std::size_t b = 0; b < width; ++b) v = v << 8 | bytes[6 + i * width + b];
+        grid->values[i] = v;
+    }
+    return grid;
+}
 
 }  // namespace
 
@@ -320,7 +350,14 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
         pattern.kind = PatternKind::DensityFile;
         const Token df3 = take();
         if (!df3.is(Keyword::Df3)) unexpected(df3, "'df3' after 'density_file'");
+        const Token name = peek();
         pattern.densityFile = parseString();
+        // Read now, as POV-Ray does.
+        const std::filesystem::path path = tokens_.resolve(pattern.densityFile);
+        std::ifstream file(path, std::ios::binary);
+        if (path.empty() || !file) throw SceneError(name.location, "cannot read media density file");
+        pattern.densityGrid = readDensityGrid(file);
+        if (!pattern.densityGrid) throw SceneError(name.location, "invalid density file size");
         return 0;
     }
     case Keyword::UvMapping:

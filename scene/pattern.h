@@ -12,8 +12,10 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace povtrace {
 
@@ -85,6 +87,14 @@ struct PavementParameters {
     int form = 0;
 };
 
+// density_file df3 "name": the file's grid of values, x running fastest, then y, then z, as stored
+// (8, 16 or 32 bits each); a value's density is value / maximum.
+struct DensityGrid {
+    int sizeX = 0, sizeY = 0, sizeZ = 0;
+    std::vector<std::uint32_t> values;
+    double maximum = 255.0;  // 255, 65535 or 4294967295, by the file's value size
+};
+
 struct Pattern {
     PatternKind kind = PatternKind::None;
 
@@ -101,6 +111,7 @@ struct Pattern {
     PavementParameters pavement;
     ImageMap image;                     // image_map, bump_map, image_pattern, material_map
     std::string densityFile;            // density_file df3 "name"
+    std::shared_ptr<const DensityGrid> densityGrid;  // the file's values; none: it could not be read
     int densityInterpolation = 0;       // interpolate N, for density_file
     std::shared_ptr<const Function> function;    // function { }
     std::shared_ptr<const Pigment> pigment;      // pigment_pattern { }

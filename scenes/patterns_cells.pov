@@ -15,4 +15,4 @@ Tile(1, 0, pigment { crackle metric 1 form <1, 0, 0> offset 0.1 color_map { Map 
 Tile(2, 0, pigment { cells color_map { Map } scale 0.3 })
 Tile(0, 1, pigment { ripples frequency 4 color_map { Map } })
 Tile(1, 1, pigment { waves frequency 2 phase 0.2 color_map { Map } })
-Tile(2, 1, pigment { spiral1 3 color_map { Map } rotate x*90 scale 0.5 translate <2, 0, -1> })
+Tile(2, 1, pigment { spiral1 3 color_map { Map } rotate x*90 scale 0.5 })

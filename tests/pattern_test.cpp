@@ -20,6 +20,10 @@ namespace {
 constexpr std::array<glm::dvec3, 4> kPoints = {
     glm::dvec3{0.3, 0.2, 0.1}, glm::dvec3{-1.7, 2.25, 0.6}, glm::dvec3{5.5, -3.1, 12.2}, glm::dvec3{0.01, 0.02, -0.4}};
 
+// Points in the x-y plane, where the fractals are.
+constexpr std::array<glm::dvec3, 4> kPlanePoints = {
+    glm::dvec3{-0.5, 0.3, 0}, glm::dvec3{0.25, 0.55, 0}, glm::dvec3{-1.2, 0.1, 0}, glm::dvec3{0.1, -0.9, 0}};
+
 // The pattern of `pigment { PATTERN }`, as the parser reads it.
 Pattern parsePattern(const std::string& pattern) {
     SourceManager sources;
@@ -28,13 +32,14 @@ Pattern parsePattern(const std::string& pattern) {
     return result.scene.objects.at(0).texture.top().pigment.pattern;
 }
 
-void expectValues(const std::string& pattern, const std::array<double, 4>& expected) {
+void expectValues(const std::string& pattern, const std::array<double, 4>& expected,
+                  const std::array<glm::dvec3, 4>& points = kPoints) {
     SCOPED_TRACE(pattern);
     const Pattern parsed = parsePattern(pattern);
     ASSERT_TRUE(canEvaluate(parsed)) << unevaluatedPart(parsed);
     const LookupSettings settings;
-    for (std::size_t i = 0; i < kPoints.size(); ++i)
-        EXPECT_NEAR(patternValue(parsed, patternPoint(parsed, kPoints[i]), settings), expected[i], 1e-11) << "point " << i;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        EXPECT_NEAR(patternValue(parsed, patternPoint(parsed, points[i]), settings), expected[i], 1e-11) << "point " << i;
 }
 
 TEST(PatternValue, NoisePatterns) {
@@ -70,6 +75,20 @@ TEST(PatternValue, Warps) {
     expectValues("gradient x warp { black_hole <0.5,0,0>, 1.2 strength 0.8 }", {0.21, 0.30001, 0.5, 0.922437452951});
 }
 
+TEST(PatternValue, Fractals) {
+    expectValues("mandel 40", {1.0, 1.0, 1.0, 0.075}, kPlanePoints);
+    expectValues("mandel 40 exponent 5 exterior 6, 0.5", {1.0, 1.0, 0.845450922270, 0.672275768842}, kPlanePoints);
+    expectValues("julia <0.353, 0.288>, 30 interior 1, 1", {0.2, 0.375209141157, 0.033333333333, 0.233333333333},
+                 kPlanePoints);
+    expectValues("magnet 1 mandel 30", {0.2, 1.0, 0.1, 1.0}, kPlanePoints);
+}
+
+TEST(PatternValue, MappingWarps) {
+    expectValues("gradient x warp { toroidal major_radius 2 dist_exp 0.7 }",
+                 {0.074108391087, 0.788907292735, 0.027362083611, 0.047713867742});
+    expectValues("gradient y warp { cubic }", {0.611111111111, 0.788888888889, 0.457650273224, 0.508333333333});
+}
+
 TEST(Waveforms, MatchPovRay) {
     EXPECT_DOUBLE_EQ(povFloor(-1.0), -2.0);  // POV-Ray's FLOOR of a negative whole number
     EXPECT_DOUBLE_EQ(povFloor(-0.5), -1.0);
@@ -83,6 +102,22 @@ TEST(Waveforms, MatchPovRay) {
 TEST(PatternValue, ReportsWhatCannotBeLookedUp) {
     EXPECT_EQ(unevaluatedPart(makePattern(PatternKind::Bozo)), "");
     EXPECT_EQ(unevaluatedPart(makePattern(PatternKind::Plain)), "");
+    // slope and aoi need the surface, which the renderer does not pass yet.
+    EXPECT_EQ(unevaluatedPart(makePattern(PatternKind::Slope)), "slope");
+}
+
+TEST(PatternValue, SurfacePatternsReadTheSurface) {
+    Pattern aoi = makePattern(PatternKind::Aoi);
+    aoi.frequency = 0.0;
+    const SurfacePoint headOn{glm::dvec3(0.0), glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0)};
+    const SurfacePoint grazing{glm::dvec3(0.0), glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0)};
+    EXPECT_DOUBLE_EQ(patternValue(aoi, glm::dvec3(0.0), {}, &headOn), 1.0);
+    EXPECT_DOUBLE_EQ(patternValue(aoi, glm::dvec3(0.0), {}, &grazing), 0.5);
+    EXPECT_DOUBLE_EQ(patternValue(aoi, glm::dvec3(0.0)), 0.0);  // no surface: 0, as in POV-Ray
+    Pattern slope = makePattern(PatternKind::Slope);
+    slope.slope.slope = glm::dvec3(0, 1, 0);
+    slope.frequency = 0.0;
+    EXPECT_DOUBLE_EQ(patternValue(slope, glm::dvec3(0.0), {}, &grazing), 1.0 - 1e-10);  // facing up: the top
 }
 
 }  // namespace

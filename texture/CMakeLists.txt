@@ -4,15 +4,21 @@ add_library(povtrace_texture STATIC
   cell_patterns.cpp
   default_maps.cpp
   discrete_patterns.cpp
+  fractal_patterns.cpp
   image_lookup.cpp
+  lookup_patterns.cpp
   noise_patterns.cpp
-  pattern_random.cpp
   normal_perturbation.cpp
+  pattern_random.cpp
   pattern_value.cpp
+  penrose_tiling.cpp
   pigment_color.cpp
   shape_patterns.cpp
+  surface_patterns.cpp
+  tiling_pattern.cpp
   warps.cpp
   wave_patterns.cpp
 )
 target_include_directories(povtrace_texture PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(povtrace_texture PUBLIC povtrace_scene)
+# The object pattern asks geometry whether a point is inside its object.
+target_link_libraries(povtrace_texture PUBLIC povtrace_scene povtrace_geometry)

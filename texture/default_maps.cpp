@@ -12,7 +12,7 @@ ColorMap makeMap(std::initializer_list<std::pair<double, glm::dvec3>> entries) {
 
 }  // namespace
 
-const ColorMap& defaultColorMap(PatternKind kind) {
+const ColorMap& defaultColorMap(const Pattern& pattern) {
     static const ColorMap gray = makeMap({{0.0, {0, 0, 0}}, {1.0, {1, 1, 1}}});
     static const ColorMap bozo = makeMap({{0.4, {1, 1, 1}}, {0.4, {0, 1, 0}}, {0.6, {0, 1, 0}},
                                           {0.6, {0, 0, 1}}, {0.8, {0, 0, 1}}, {0.8, {1, 0, 0}}});
@@ -31,11 +31,12 @@ const ColorMap& defaultColorMap(PatternKind kind) {
     static const ColorMap cubic = makeMap({{0.0, {1, 0, 0}}, {1.0, {0, 1, 0}}, {1.0, {0, 0, 1}},
                                            {1.0, {1, 1, 0}}, {1.0, {0, 1, 1}}, {2.0, {1, 0, 1}}});
     static const ColorMap square = makeMap({{0.0, {1, 0, 0}}, {1.0, {0, 1, 0}}, {1.0, {0, 0, 1}}, {1.0, {1, 1, 0}}});
-    switch (kind) {
+    switch (pattern.kind) {
     case PatternKind::Bozo: return bozo;
     case PatternKind::Brick: return brick;
     case PatternKind::Wood: return wood;
-    case PatternKind::Mandel: return mandel;
+    // Only the classic exponent 2 mandel has its own map (POV-Ray's Mandel2Pattern).
+    case PatternKind::Mandel: return pattern.fractal.exponent == 2 ? mandel : gray;
     case PatternKind::Radial: return radial;
     case PatternKind::Agate: return agate;
     case PatternKind::Marble: return marble;

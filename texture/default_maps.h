@@ -7,6 +7,6 @@
 
 namespace povtrace {
 
-const ColorMap& defaultColorMap(PatternKind kind);
+const ColorMap& defaultColorMap(const Pattern& pattern);
 
 }  // namespace povtrace

@@ -6,6 +6,7 @@
 
 #include "scene/pattern.h"
 #include "texture/lookup_settings.h"
+#include "texture/surface_point.h"
 
 #include <glm/vec3.hpp>
 
@@ -15,6 +16,7 @@ namespace povtrace {
 struct PatternLookup {
     int noiseGenerator = 2;  // the pattern's own, or else the scene's: 1, 2 or 3
     const LookupSettings* settings = nullptr;
+    const SurfacePoint* surface = nullptr;  // none where the lookup has no intersection
 };
 
 using PatternFunction = double (*)(const Pattern&, const glm::dvec3&, const PatternLookup&);
@@ -56,5 +58,24 @@ double cracklePattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
 // wave_patterns.cpp: sine waves from fixed sources.
 double ripplesPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
 double wavesPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+
+// fractal_patterns.cpp: escape-time fractals in the x-y plane.
+double mandelPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+double juliaPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+double magnetPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+
+// tiling_pattern.cpp (with penrose_tiling.cpp): tiling N.
+double tilingPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+
+// lookup_patterns.cpp: patterns that look something else up.
+double functionPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+double pigmentPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+double imagePattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+double objectPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+double densityFilePattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+
+// surface_patterns.cpp: patterns of the surface's orientation.
+double slopePattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+double aoiPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
 
 }  // namespace povtrace

@@ -1,6 +1,9 @@
 #include "texture/pattern_value.h"
 
+#include "scene/function.h"
+#include "texture/image_lookup.h"
 #include "texture/pattern_functions.h"
+#include "texture/pigment_color.h"
 #include "texture/waveforms.h"
 
 #include <cmath>
@@ -13,6 +16,7 @@ namespace {
 PatternFunction functionOf(PatternKind kind) {
     switch (kind) {
     case PatternKind::Agate: return agatePattern;
+    case PatternKind::Aoi: return aoiPattern;
     case PatternKind::Boxed: return boxedPattern;
     case PatternKind::Bozo: case PatternKind::Spotted: case PatternKind::Bumps: return noisePattern;
     case PatternKind::Brick: return brickPattern;
@@ -21,21 +25,31 @@ PatternFunction functionOf(PatternKind kind) {
     case PatternKind::Crackle: return cracklePattern;
     case PatternKind::Cubic: return cubicPattern;
     case PatternKind::Cylindrical: return cylindricalPattern;
+    case PatternKind::DensityFile: return densityFilePattern;
     case PatternKind::Dents: return dentsPattern;
+    case PatternKind::Function: return functionPattern;
     case PatternKind::Gradient: return gradientPattern;
     case PatternKind::Granite: return granitePattern;
     case PatternKind::Hexagon: return hexagonPattern;
+    case PatternKind::ImagePattern: return imagePattern;
+    case PatternKind::Julia: return juliaPattern;
     case PatternKind::Leopard: return leopardPattern;
+    case PatternKind::Magnet: return magnetPattern;
+    case PatternKind::Mandel: return mandelPattern;
     case PatternKind::Marble: return marblePattern;
+    case PatternKind::Object: return objectPattern;
     case PatternKind::Onion: return onionPattern;
+    case PatternKind::PigmentPattern: return pigmentPattern;
     case PatternKind::Planar: return planarPattern;
     case PatternKind::Quilted: return quiltedPattern;
     case PatternKind::Radial: return radialPattern;
     case PatternKind::Ripples: return ripplesPattern;
+    case PatternKind::Slope: return slopePattern;
     case PatternKind::Spherical: return sphericalPattern;
     case PatternKind::Spiral1: return spiral1Pattern;
     case PatternKind::Spiral2: return spiral2Pattern;
     case PatternKind::Square: return squarePattern;
+    case PatternKind::Tiling: return tilingPattern;
     case PatternKind::Triangular: return triangularPattern;
     case PatternKind::Waves: return wavesPattern;
     case PatternKind::Wood: return woodPattern;
@@ -44,9 +58,14 @@ PatternFunction functionOf(PatternKind kind) {
     }
 }
 
-// Patterns looked up elsewhere (image_map by texture/image_lookup.h) or with no value at all.
+// Patterns looked up elsewhere (image_map by texture/image_lookup.h, average by the pigment itself)
+// or with no value at all.
 bool evaluatedElsewhere(PatternKind kind) {
-    return kind == PatternKind::None || kind == PatternKind::Plain || kind == PatternKind::ImageMap;
+    switch (kind) {
+    case PatternKind::None: case PatternKind::Plain: case PatternKind::ImageMap: case PatternKind::Average:
+        return true;
+    default: return false;
+    }
 }
 
 // frequency, phase and the wave type, in POV-Ray's order.
@@ -81,15 +100,30 @@ const char* patternName(PatternKind kind) {
 
 std::string unevaluatedPart(const Pattern& pattern) {
     if (!evaluatedElsewhere(pattern.kind) && !functionOf(pattern.kind)) return patternName(pattern.kind);
-    return {};
+    switch (pattern.kind) {
+    case PatternKind::Function:
+        if (!pattern.function) return "function";
+        if (!pattern.function->supported()) return "function patterns built on pattern or pigment functions";
+        return {};
+    case PatternKind::PigmentPattern:
+        if (!pattern.pigment) return "pigment_pattern";
+        return unevaluatedPart(*pattern.pigment);
+    case PatternKind::ImagePattern: return unevaluatedPart(pattern.image);
+    case PatternKind::DensityFile: return pattern.densityGrid ? "" : "density_file";
+    // Evaluated when pigmentColor is given the surface, which the renderer does not pass yet.
+    case PatternKind::Slope: case PatternKind::Aoi: return patternName(pattern.kind);
+    default: return {};
+    }
 }
 
-double patternValue(const Pattern& pattern, const glm::dvec3& point, const LookupSettings& settings) {
+double patternValue(const Pattern& pattern, const glm::dvec3& point, const LookupSettings& settings,
+                    const SurfacePoint* surface) {
     const PatternFunction function = functionOf(pattern.kind);
     if (!function) return 0.0;
     PatternLookup lookup;
     lookup.noiseGenerator = pattern.noiseGenerator != 0 ? pattern.noiseGenerator : settings.noiseGenerator;
     lookup.settings = &settings;
+    lookup.surface = surface;
     return shaped(pattern, function(pattern, point, lookup));
 }
 

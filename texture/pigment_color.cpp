@@ -41,7 +41,26 @@ Color lookUp(const Entries& entries, double value, ColorOf colorOf) {
     return mix(colorOf(entries[neighbours.first].item), at, blendFraction(entries, neighbours, value));
 }
 
-Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings);
+Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings, const SurfacePoint* surface);
+
+// `average`: the map's entries weighted by their values (POV-Ray sums the weights in single precision).
+template <typename Entries, typename ColorOf>
+Color average(const Entries& entries, ColorOf colorOf) {
+    Color sum;
+    float total = 0.0f;
+    for (const auto& entry : entries) {
+        const Color c = colorOf(entry.item);
+        const double weight = entryValue(entry.value);
+        sum.rgb += weight * c.rgb;
+        sum.filter += weight * c.filter;
+        sum.transmit += weight * c.transmit;
+        total += float(entry.value);
+    }
+    sum.rgb /= double(total);
+    sum.filter /= double(total);
+    sum.transmit /= double(total);
+    return sum;
+}
 
 // The colour of entry `index` of a tiling's list, or the default colour where the list stops short.
 template <typename Entries, typename ColorOf>
@@ -58,7 +77,7 @@ Color defaultListEntry(const ColorMap& defaults, double index) {
     return defaults.entries[std::min(std::size_t(std::max(index, 0.0)), last)].item;
 }
 
-Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings) {
+Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings, const SurfacePoint* surface) {
     switch (pigment.pattern.kind) {
     case PatternKind::None: return Color{};
     case PatternKind::Plain: return pigment.color;
@@ -71,13 +90,18 @@ Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSetti
         const std::optional<Color> color = imageColor(pattern.image, p, settings);
         return color ? *color : Color{glm::dvec3(1.0), 0.0, 1.0};
     }
-    const double value = patternValue(pattern, p, settings);
     // What a pigment map holds is looked up at the point in this pattern's space.
-    auto subPigment = [&p, &settings](const std::shared_ptr<const Pigment>& item) {
-        return item ? colorAt(*item, p, settings) : Color{};
+    auto subPigment = [&p, &settings, surface](const std::shared_ptr<const Pigment>& item) {
+        return item ? colorAt(*item, p, settings, surface) : Color{};
     };
     auto plain = [](const Color& c) { return c; };
-    const ColorMap& defaults = defaultColorMap(pattern.kind);
+    if (pattern.kind == PatternKind::Average) {
+        if (const auto* map = std::get_if<PigmentMap>(&pigment.map)) return average(map->entries, subPigment);
+        if (const auto* map = std::get_if<ColorMap>(&pigment.map)) return average(map->entries, plain);
+        return Color{};
+    }
+    const double value = patternValue(pattern, p, settings, surface);
+    const ColorMap& defaults = defaultColorMap(pattern);
     if (isList(pattern.kind)) {
         std::optional<Color> found;
         if (const auto* map = std::get_if<ColorMap>(&pigment.map)) found = listEntry(map->entries, value, plain);
@@ -106,9 +130,19 @@ std::string unevaluatedPart(const Pigment& pigment) {
     return {};
 }
 
-Color pigmentColor(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings) {
+std::optional<Color> findPigmentColor(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings,
+                                      const SurfacePoint* surface) {
+    if (pigment.pattern.kind == PatternKind::ImageMap) {
+        const glm::dvec3 p = patternPoint(pigment.pattern, point);
+        if (!imageColor(pigment.pattern.image, p, settings)) return std::nullopt;
+    }
+    return colorAt(pigment, point, settings, surface);
+}
+
+Color pigmentColor(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings,
+                   const SurfacePoint* surface) {
     if (!unevaluatedPart(pigment).empty()) return Color{};
-    return colorAt(pigment, point, settings);
+    return colorAt(pigment, point, settings, surface);
 }
 
 }  // namespace povtrace
