@@ -1,6 +1,7 @@
 #pragma once
 // Scene things that an identifier can name: `#declare Ball = sphere { ... }` and the like.
 
+#include "scene/atmosphere.h"
 #include "scene/function.h"
 #include "scene/material.h"
 #include "scene/scene.h"
@@ -12,12 +13,6 @@
 
 namespace povtrace {
 
-// Something declared that the scene model does not hold yet (a fog, a spline...): its block was
-// read, and it is remembered by the keyword that made it.
-struct UnmodelledThing {
-    std::string keyword;
-};
-
 // `#declare D = density { }`: a medium's density, which is a pigment, kept apart from pigments
 // because POV-Ray takes each only where its own kind goes.
 struct Density {
@@ -27,18 +22,17 @@ struct Density {
 struct DeclaredThing {
     std::variant<SceneObject, LightSource, Texture, Pigment, Finish, Camera, Transform,
                  std::shared_ptr<const Function>, std::shared_ptr<const VectorFunction>,
-                 std::shared_ptr<const Spline>, UnmodelledThing, Normal, Interior, Media, Density, Material, ColorMap,
-                 PigmentMap, DensityMap, NormalMap, SlopeMap, TextureMap>
+                 std::shared_ptr<const Spline>, Fog, Normal, Interior, Media, Density, Material, ColorMap,
+                 PigmentMap, DensityMap, NormalMap, SlopeMap, TextureMap, Rainbow, SkySphere>
         thing;
 
     // "object", "light_source", "texture", ...: what a message calls it.
     std::string kindName() const {
-        if (const auto* unmodelled = std::get_if<UnmodelledThing>(&thing)) return unmodelled->keyword;
         static constexpr const char* names[] = {
             "object",      "light_source", "texture",    "pigment",     "finish",     "camera",
-            "transform",   "function",     "vector function", "spline",  "",           "normal",
+            "transform",   "function",     "vector function", "spline",  "fog",        "normal",
             "interior",    "media",        "density",    "material",    "color_map",  "pigment_map",
-            "density_map", "normal_map",   "slope_map",  "texture_map"};
+            "density_map", "normal_map",   "slope_map",  "texture_map", "rainbow",    "sky_sphere"};
         static_assert(std::size(names) == std::variant_size_v<decltype(thing)>);
         return names[thing.index()];
     }

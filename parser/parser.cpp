@@ -269,7 +269,7 @@ void Parser::parseStatement() {
         case Keyword::GlobalSettings: return parseGlobalSettings();
         case Keyword::Fog:
         case Keyword::Rainbow:
-        case Keyword::SkySphere: return skipBlock(take());
+        case Keyword::SkySphere: return addAtmosphere(token);
         case Keyword::Media: {
             Media media;
             parseMedia(media);
@@ -299,12 +299,9 @@ Value Parser::parseRValue() {
             take();
             return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseTransformBlock()}));
         }
-        // Declarable things the model does not hold yet: read, reported, remembered by name.
-        case Keyword::Fog: case Keyword::Rainbow: case Keyword::SkySphere: {
-            const Token keyword = take();
-            skipBlock(keyword);
-            return Value(std::make_shared<const DeclaredThing>(DeclaredThing{UnmodelledThing{keyword.text}}));
-        }
+        case Keyword::Fog: return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseFog()}));
+        case Keyword::Rainbow: return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseRainbow()}));
+        case Keyword::SkySphere: return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseSkySphere()}));
         case Keyword::Function: return parseFunctionDeclaration();
         case Keyword::Spline: return Value(std::make_shared<const DeclaredThing>(DeclaredThing{parseSpline()}));
         case Keyword::Camera: {

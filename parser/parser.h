@@ -73,6 +73,13 @@ private:
     // `rule`, if given, reads the shape whatever its keyword (a mesh_camera reads mesh2 as a mesh).
     SceneObject parseObject(Shape (Parser::*rule)() = nullptr);
     void parseBackground();
+    // ---- Atmosphere (atmosphere.cpp): fog, rainbow, sky_sphere, each at its keyword
+    void addAtmosphere(Token keyword);  // the statement, into the scene (a copy: the stream moves on)
+    Fog parseFog();
+    bool parseFogItem(Fog& fog);
+    Rainbow parseRainbow();
+    SkySphere parseSkySphere();
+    bool nextIsColor();  // a colour keyword, or an identifier naming a colour
     void parseGlobalSettings();
     bool beginsObject(const Token& token) const;
     // Where POV-Ray reads "an object" (a statement, looks_like, clipped_by, a CSG's child), the name of

@@ -1,6 +1,7 @@
 #pragma once
 // Everything the parser learned from a scene file and the renderer needs to draw it.
 
+#include "scene/atmosphere.h"
 #include "scene/camera.h"
 #include "scene/color.h"
 #include "scene/interior.h"
@@ -64,6 +65,9 @@ struct Scene {
     std::vector<SceneObject> objects;
     Color background{glm::dvec3(0.0), 0.0, 1.0};  // POV-Ray's: black and fully transparent
     std::vector<Media> atmosphere;  // media { } outside any object
+    std::vector<Fog> fogs;          // in the order written
+    std::vector<Rainbow> rainbows;  // in the order written
+    std::optional<SkySphere> skySphere;  // the last one the scene gives
     GlobalSettings globals;
     // The language version in effect at the end of parsing: #version, or 3.62 when the scene never says.
     double languageVersion = 3.62;
