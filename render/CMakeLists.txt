@@ -1,5 +1,6 @@
 add_library(povtrace_render STATIC
   appearance.cpp
+  atmosphere.cpp
   finish_terms.cpp
   light_ray.cpp
   object_index.cpp
