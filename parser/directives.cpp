@@ -76,6 +76,7 @@ void Parser::executeDirective() {
 // optional ';': `#declare A = 1;;` is fine, `#declare S = "s";;` is not. The second one is what ends
 // `#local V = Macro();` when the macro's body is `Value;`.
 void Parser::endDeclaration(const Value& value) {
+    const StrictOperators strict(*this, true);
     if (value.isNumeric()) {
         if (peekOperator().is(TokenKind::Semicolon)) takeRaw();
         else if (scene_.languageVersion >= 3.5)
@@ -125,10 +126,15 @@ void Parser::directiveDeclare(const Token& directive, bool isLocal) {
         return;
     }
     expect(TokenKind::Equal, "after the identifier");
+    // #declare's target is the identifier visible now, as in POV-Ray: reading the value and its ';'
+    // may pass the #end of the macro whose parameter it is (`#declare P = P + 1;` as a macro's last
+    // line), and that binding must still be the one assigned.
+    const SymbolSlot visible = isLocal ? nullptr : symbols_.find(name.text);
     Symbol symbol;
     symbol.value = parseRValue();
     endDeclaration(*symbol.value);
     if (isLocal) symbols_.local(name.text, std::move(symbol), scope);
+    else if (visible) *visible = std::move(symbol);
     else symbols_.declare(name.text, std::move(symbol));
 }
 

@@ -77,7 +77,10 @@ bool Parser::parseCondition() {
 
 // POV-Ray takes '?:', '&', '|' and comparisons only inside parentheses: `#declare A = 1 < 2;` and
 // `select(1 < 2, ...)` are errors there, and `<4 0 0> <0 0 4>` is two vectors, not a comparison.
-Value Parser::parseExpression() { return parseAdditive(); }
+Value Parser::parseExpression() {
+    const ExpressionLevel level(*this);
+    return parseAdditive();
+}
 
 Value Parser::parseConditional() {
     Value condition = parseLogical();
@@ -229,6 +232,7 @@ Value Parser::parsePrimary() {
         take();
         const int savedInside = insideVector_;
         insideVector_ = 0;  // inside parentheses a '>' compares again
+        const ExpressionLevel level(*this);
         Value inner = parseConditional();
         insideVector_ = savedInside;
         expect(TokenKind::RightParen, "to close the parenthesis");

@@ -20,6 +20,7 @@
 #include "parser/parser.h"
 #include "scene/spline.h"
 #include "scene/vector_functions.h"
+#include "texture/texture_functions.h"
 
 #include <cmath>
 #include <optional>
@@ -593,11 +594,12 @@ Value Parser::parseFunctionDeclaration() {
     const auto asValue = [](auto function) {
         return Value(std::make_shared<const DeclaredThing>(DeclaredThing{std::move(function)}));
     };
-    // A pattern's or pigment's block, read (directives and all) but not modelled: it is reported where
-    // it is used, not here, since functions.inc declares many that a scene never calls.
-    const auto skipUnmodelled = [&](const Token& block) {
-        expect(TokenKind::LeftBrace, ("after '" + block.text + "'").c_str());
-        skipToBlockEnd(block);
+    // What a pattern or pigment function cannot look up is reported where the function is called, not
+    // here, since functions.inc declares many that a scene never calls.
+    struct DeferReports {
+        int& count;
+        explicit DeferReports(int& c) : count(c) { ++count; }
+        ~DeferReports() { --count; }
     };
     std::optional<Value> result;
     const Token& first = peek();
@@ -610,15 +612,27 @@ Value Parser::parseFunctionDeclaration() {
         if (!function) throw SceneError(internal.location, "function 'internal(" + std::to_string(int(number)) + ")' does not exist");
         result = asValue(std::shared_ptr<const Function>(std::move(function)));
     } else if (first.is(Keyword::Pattern)) {
-        // A pattern's value at x, y, z; patterns are not evaluated here yet.
-        skipUnmodelled(take());
+        // pattern { PATTERN [MODIFIERS] }, read as a pigment's body: the pattern's value at x, y, z.
+        take();
+        expect(TokenKind::LeftBrace, "after 'pattern'");
+        Pigment holder;
+        {
+            const DeferReports defer(deferredReports_);
+            parsePigmentBody(holder, PatternContext::Pigment);
+        }
+        expect(TokenKind::RightBrace, "to close the pattern");
         Function::Builder builder({"x", "y", "z"});
         for (int i = 0; i < 3; ++i) builder.emit(FunctionOp::Parameter, i);
-        builder.emit(FunctionOp::CallVector, builder.addVectorCall(std::make_shared<UnsupportedVectorFunction>("pattern", 3, 1)), 0);
+        builder.emit(FunctionOp::CallVector, builder.addVectorCall(std::make_shared<PatternValueFunction>(holder.pattern)), 0);
         result = asValue(builder.finish());
     } else if (first.is(Keyword::Pigment)) {
-        skipUnmodelled(take());
-        result = asValue(std::shared_ptr<const VectorFunction>(std::make_shared<UnsupportedVectorFunction>("pigment", 3, 5)));
+        // POV-Ray's default pigment to start from, not #default's.
+        Pigment pigment;
+        {
+            const DeferReports defer(deferredReports_);
+            parsePigment(pigment);
+        }
+        result = asValue(std::shared_ptr<const VectorFunction>(std::make_shared<PigmentColorFunction>(std::move(pigment))));
     } else if (first.is(Keyword::Transform)) {
         take();
         result = asValue(std::shared_ptr<const VectorFunction>(std::make_shared<TransformFunction>(parseTransformBlock())));

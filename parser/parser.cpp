@@ -73,9 +73,19 @@ const Token& Parser::peek() {
 const Token& Parser::peekOperator() {
     for (;;) {
         const Token& token = tokens_.peek();
-        const bool endsMacro = token.isDirective(Keyword::End) && !controls_.empty() &&
-                               controls_.back().kind == Control::Kind::Macro;
-        if (!endsMacro) return token;
+        if (!token.is(TokenKind::Directive) || controls_.empty()) return token;
+        // What only closes a macro or a conditional has nothing to run before the expression ends:
+        // POV-Ray's tokenizer passes it on the way to the operator (`#else` here ends a branch that
+        // ran). Not at the top level of a #declare's numeric value (or a macro argument's, an array
+        // element's), nor for the ';' after it: there POV-Ray passes only a macro's #end, and
+        // `#declare V = M();` with M's value chosen by #if is an error. In parentheses it is fine.
+        const Control::Kind open = controls_.back().kind;
+        const bool strict = strictDepth_ > 0 && expressionDepth_ <= strictDepth_;
+        const bool closes =
+            (token.keyword == Keyword::End &&
+             (open == Control::Kind::Macro || (!strict && (open == Control::Kind::If || open == Control::Kind::Switch)))) ||
+            (!strict && (token.keyword == Keyword::Else || token.keyword == Keyword::Elseif) && open == Control::Kind::If);
+        if (!closes) return token;
         executeDirective();
     }
 }
@@ -314,8 +324,9 @@ Value Parser::parseRValue() {
         default: break;
         }
         if (beginsStatement(next.keyword)) reject(take(), "a value");
-        if (beginsColor(next.keyword)) return Value(parseColorBody());
     }
+    const StrictOperators strict(*this, true);
+    if (next.is(TokenKind::Keyword) && beginsColor(next.keyword)) return Value(parseColorBody());
     return parseExpression();
 }
 
@@ -599,6 +610,7 @@ void Parser::skipToBlockEnd(const Token& opener) {
 }
 
 void Parser::notRendered(SourceLocation where, const std::string& feature) {
+    if (deferredReports_ > 0) return;
     if (!reportedFeatures_.insert(feature).second) return;
     warn(where, feature + " is not rendered yet");
 }

@@ -243,7 +243,9 @@ private:
     // one of `stops` (#else, #elseif, #end, #case...), which is left to be read next.
     Token skipToBranchEnd(const Token& from, std::initializer_list<Keyword> stops);
     bool isDefined(const Token& directive);
-    Value parseRValue();  // the right-hand side of #declare: any value, colour or scene thing
+    // The right-hand side of #declare, a macro argument or an array element: any value, colour or
+    // scene thing. A numeric value is read strictly at its top level (see peekOperator).
+    Value parseRValue();
 
     // ---- User functions (functions.cpp; the compiler is FunctionCompiler there)
     friend class FunctionCompiler;
@@ -294,8 +296,9 @@ private:
     // Where an expression could go on with an operator, the next token is looked at raw: a directive
     // or macro there cannot be an operator, so the expression ends before it and it runs afterwards.
     // That keeps `#declare N = N + 1;` assigning before what follows, and `#while (C)` opening its
-    // loop before a macro call that follows the condition. The one exception is the #end of a macro
-    // being expanded, which POV-Ray passes through anywhere: `Sum(1, 2) * 10` goes on after it.
+    // loop before a macro call that follows the condition. The exceptions only close something: the
+    // #end of a macro being expanded, which POV-Ray passes through anywhere (`Sum(1, 2) * 10` goes on
+    // after it), and the #else, #elseif or #end that closes an #if (or #switch) inside it.
     const Token& peekOperator();
     Token takeRaw() { return tokens_.take(); }
     bool accept(TokenKind kind);
@@ -341,6 +344,9 @@ private:
     BuiltinContext builtinContext_;
     Texture defaultTexture_;  // what #default sets: the texture of objects that give none
     std::set<std::string> reportedFeatures_;  // what notRendered() has said already
+    // > 0 while reading what is reported where it is used, not where it is declared (a pattern
+    // function's pattern: functions.inc declares dozens that scenes never call).
+    int deferredReports_ = 0;
     // Files opened by #fopen, by handle name. A file being read is lexed like scene text.
     struct OpenFile {
         std::filesystem::path path;
@@ -350,6 +356,33 @@ private:
     };
     std::map<std::string, OpenFile> files_;
     int insideVector_ = 0;    // > 0 while parsing the components of < ... >, where '>' closes
+    // How deep parseExpression() calls and parentheses are nested, and the depth down to which
+    // peekOperator() passes no conditional's #else or #end (0: none): the top level of a #declare's
+    // value, a macro argument or an array element, and a declaration's ';'.
+    int expressionDepth_ = 0;
+    int strictDepth_ = 0;
+    // One more level of parseExpression(), or of a parenthesis.
+    class ExpressionLevel {
+    public:
+        explicit ExpressionLevel(Parser& parser) : parser_(parser) { ++parser.expressionDepth_; }
+        ~ExpressionLevel() { --parser_.expressionDepth_; }
+        ExpressionLevel(const ExpressionLevel&) = delete;
+        ExpressionLevel& operator=(const ExpressionLevel&) = delete;
+    private:
+        Parser& parser_;
+    };
+    class StrictOperators {
+    public:
+        StrictOperators(Parser& parser, bool on) : parser_(parser), saved_(parser.strictDepth_) {
+            if (on) parser.strictDepth_ = parser.expressionDepth_ + 1;
+        }
+        ~StrictOperators() { parser_.strictDepth_ = saved_; }
+        StrictOperators(const StrictOperators&) = delete;
+        StrictOperators& operator=(const StrictOperators&) = delete;
+    private:
+        Parser& parser_;
+        int saved_;
+    };
     bool versionGiven_ = false;
 };
 

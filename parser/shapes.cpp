@@ -817,7 +817,7 @@ Shape Parser::parseMesh2() {
             if (corner > 0 && triangle.textures[0] < 0) break;
             if (!peekOperator().is(TokenKind::Comma)) break;
             takeRaw();
-            if (!beginsFloat(peek())) break;
+            if (!nextIsFloat()) break;  // a vector identifier starts the next face
             triangle.textures[corner] = int(parseFloat());
             if (corner == 0 && !peekOperator().is(TokenKind::Comma)) break;
         }

@@ -956,10 +956,15 @@ void Parser::parsePigmentBody(Pigment& pigment, PatternContext context) {
         // A declared pigment (Pigments[I] as well), or else the start of a colour expression.
         Token name = take();
         const Symbol* symbol = symbols_.lookup(name.text);
+        // An array of colours starts a colour expression like a colour does: `Colors[I] * 0.5`.
+        const auto holdsNumbers = [](const Value& value) {
+            const auto& kind = value.array()->elementKind;
+            return kind && (*kind == Value::Kind::Float || *kind == Value::Kind::Vector || *kind == Value::Kind::Color);
+        };
         const bool isThing =
             symbol && symbol->value &&
             ((density ? declaredThing<Density>(*symbol->value) != nullptr : declaredThing<Pigment>(*symbol->value) != nullptr) ||
-             symbol->value->kind() == Value::Kind::Array);
+             (symbol->value->kind() == Value::Kind::Array && !holdsNumbers(*symbol->value)));
         if (isThing) {
             const Value value = parseIdentifierValue(name, false);
             if (!density && declaredThing<Pigment>(value)) {

@@ -40,8 +40,8 @@ public:
     virtual int resultSize() const = 0;
     // `arguments` has parameterCount() values; `result` room for 5.
     virtual void evaluate(const double* arguments, double* result, const FunctionContext& context) const = 0;
-    // False where the value cannot be computed yet (pigment functions until patterns are evaluated):
-    // evaluate() then gives zeros, and the parser refuses to call it.
+    // False where the value cannot be computed yet (a pattern or pigment that cannot be looked up yet):
+    // evaluate() then gives what it can, and the parser refuses to call it.
     virtual bool supported() const { return true; }
     // "transform", "spline", "pigment": what a message calls it.
     virtual std::string kindName() const = 0;

@@ -1,6 +1,7 @@
 #pragma once
-// The vector functions that `function { transform { ... } }`, `function { pigment { ... } }` and
-// `function { pattern { ... } }` declare (spline functions are in scene/spline.h).
+// The vector function that `function { transform { ... } }` declares (spline functions are in
+// scene/spline.h; pattern and pigment functions, which need textures looked up, in
+// texture/texture_functions.h).
 
 #include "scene/function.h"
 #include "scene/transform.h"
@@ -24,26 +25,6 @@ public:
 
 private:
     Transform transform_;
-};
-
-// A function of x, y, z whose values come from a pigment or pattern that is not evaluated here yet:
-// it is kept, gives zeros, and says it is not supported.
-class UnsupportedVectorFunction final : public VectorFunction {
-public:
-    UnsupportedVectorFunction(std::string kind, int parameterCount, int resultSize)
-        : kind_(std::move(kind)), parameterCount_(parameterCount), resultSize_(resultSize) {}
-    int parameterCount() const override { return parameterCount_; }
-    int resultSize() const override { return resultSize_; }
-    void evaluate(const double*, double* result, const FunctionContext&) const override {
-        for (int i = 0; i < resultSize_; ++i) result[i] = 0.0;
-    }
-    bool supported() const override { return false; }
-    std::string kindName() const override { return kind_; }
-
-private:
-    std::string kind_;
-    int parameterCount_;
-    int resultSize_;
 };
 
 }  // namespace povtrace
