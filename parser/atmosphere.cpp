@@ -218,17 +218,14 @@ void Parser::addAtmosphere(const Token keyword) {
     switch (keyword.keyword) {
     case Keyword::Fog:
         scene_.fogs.push_back(parseFog());
-        notRendered(keyword.location, "fog");
         break;
     case Keyword::Rainbow:
         scene_.rainbows.push_back(parseRainbow());
-        notRendered(keyword.location, "rainbow");
         break;
     default: {
         SkySphere sky = parseSkySphere();
         if (scene_.skySphere) warn(keyword.location, "Only one sky-sphere allowed (last one will be used).");
         scene_.skySphere = std::move(sky);
-        notRendered(keyword.location, "sky_sphere");
         break;
     }
     }

@@ -51,7 +51,7 @@ Color skyBefore37(const std::optional<SkySphere>& sky, const glm::dvec3& directi
 // POV-Ray 3.7's sky: the layers as a layered texture on a real sphere would be, and the background
 // behind them as one more plain layer.
 Color sky37(const std::optional<SkySphere>& sky, const glm::dvec3& direction, const Color& background,
-            bool alphaBackground, const LookupSettings& settings) {
+            const LookupSettings& settings) {
     glm::dvec3 sum(0.0);
     glm::dvec3 through(1.0);  // what the layers so far let pass, per channel
     if (sky && !sky->pigments.empty()) {
@@ -62,11 +62,11 @@ Color sky37(const std::optional<SkySphere>& sky, const glm::dvec3& direction, co
             through *= transmittance(c);
         }
     }
-    // Without an alpha channel the background's filter and transmit are ignored.
-    Color back = background;
-    if (!alphaBackground) back.filter = back.transmit = 0.0;
-    sum += back.rgb * (1.0 - back.filter - back.transmit) * through;
-    through *= transmittance(back);
+    // POV-Ray 3.7.0.10 keeps the background's filter and transmit with or without an alpha channel
+    // (a background rgbt <1, 1, 1, 0.5> shows grey 0.5 in a picture without one), although the 3.7
+    // source of 2013 sets them to 0 there.
+    sum += background.rgb * (1.0 - background.filter - background.transmit) * through;
+    through *= transmittance(background);
     return {sum, 0.0, std::min(1.0, std::fabs(greyscale(through)))};
 }
 
@@ -94,7 +94,7 @@ double turbulentWidth(const Fog& fog, const glm::dvec3& at, double width, const 
 Color skyColor(const std::optional<SkySphere>& sky, const glm::dvec3& direction, const Color& background,
                bool alphaBackground, double languageVersion, const LookupSettings& settings) {
     if (languageVersion < 3.7) return skyBefore37(sky, direction, background, alphaBackground, settings);
-    return sky37(sky, direction, background, alphaBackground, settings);
+    return sky37(sky, direction, background, settings);
 }
 
 Color applyRainbows(const std::vector<Rainbow>& rainbows, const Ray& ray, double depth, const Color& color,

@@ -1,6 +1,7 @@
 #include "render/tracer.h"
 
 #include "geometry/intersect.h"
+#include "render/atmosphere.h"
 #include "render/finish_terms.h"
 #include "render/gamma.h"
 #include "render/light_ray.h"
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -107,6 +109,14 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
         const glm::dvec3 margin = 1e-5 * (glm::abs(box.minimum) + glm::abs(box.maximum)) + 1e-9;
         drawn_.push_back({&object, {box.minimum - margin, box.maximum + margin}});
     }
+    // POV-Ray gives each object's interior the object's hollow flag; a CSG's children without an
+    // interior of their own share their parent's.
+    const auto noteSolid = [&](const auto& self, const SceneObject& object, bool ownsInterior) -> void {
+        if (ownsInterior && !object.hollow) solidInteriors_.insert(appearances_.of(&object).interior);
+        if (const auto* csg = std::get_if<Csg>(&object.shape))
+            for (const SceneObject& child : csg->children) self(self, child, child.interior.has_value());
+    };
+    for (const SceneObject& object : scene.objects) noteSolid(noteSolid, object, true);
     std::vector<BoundingBox> boxes;
     boxes.reserve(drawn_.size());
     for (const Drawn& drawn : drawn_) boxes.push_back(drawn.box);
@@ -156,7 +166,8 @@ Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState&
     RayState here = state;
     // A ray that only carries on through a surface (no bending) does not count as a new level.
     if (!continued) ++here.level;
-    return found ? surfaceColor(ray, hit, weight, here) : background(here);
+    const Radiance seen = found ? surfaceColor(ray, hit, weight, here) : background(ray, here);
+    return throughAtmosphere(ray, found ? hit.distance : kNoHitDepth, seen, state);
 }
 
 bool Tracer::nearestHit(const Ray& ray, const RayState& state, Hit& hit) const {
@@ -175,20 +186,46 @@ bool Tracer::nearestHit(const Ray& ray, const RayState& state, Hit& hit) const {
     return hit.primitive != nullptr;
 }
 
-Tracer::Radiance Tracer::background(const RayState& state) const {
-    const Color& bg = scene_.background;
-    if (scene_.languageVersion < 3.7) {
-        // POV-Ray 3.6's sky: with an alpha channel, the background is clear black.
-        if (state.alphaBackground) return {glm::dvec3(0.0), 1.0};
-        return {bg.rgb, bg.transmit};
+Tracer::Radiance Tracer::background(const Ray& ray, const RayState& state) const {
+    const Color sky = skyColor(scene_.skySphere, ray.direction, scene_.background, state.alphaBackground,
+                               scene_.languageVersion, lookup_);
+    return {sky.rgb, sky.transmit};
+}
+
+bool Tracer::inHollow(const Interiors& interiors) const {
+    if (solidInteriors_.empty()) return true;
+    for (int i = 0; i < interiors.size(); ++i)
+        if (solidInteriors_.contains(interiors.at(i))) return false;
+    return true;
+}
+
+namespace {
+
+// A number in [0, 1) that depends only on the ray, for a rainbow's jitter: POV-Ray draws from a
+// sequence shared by the rays of a thread, which no thread count here could repeat; this keeps the
+// picture the same whatever the number of threads.
+double rayRandom(const Ray& ray) {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (int axis = 0; axis < 3; ++axis) {
+        h ^= std::bit_cast<std::uint64_t>(ray.direction[axis]) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+        h *= 0xBF58476D1CE4E5B9ull;
+        h ^= h >> 31;
     }
-    // 3.7 treats the background as one more clear layer behind everything: its filter and transmit
-    // darken it even without an alpha channel (measured on POV-Ray 3.7.0.10).
-    const Color& c = bg;
-    Radiance r;
-    r.rgb = c.rgb * opacity(c, scene_.languageVersion);
-    r.transmit = std::min(1.0, std::fabs(greyscale(transmittance(c))));
-    return r;
+    return double(h >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+// POV-Ray's TraceRay after the colour is found: rainbows (not for shadow rays), then the fogs, over
+// every ray whose way is not inside a solid object.
+Tracer::Radiance Tracer::throughAtmosphere(const Ray& ray, double depth, const Radiance& seen,
+                                           const RayState& state) const {
+    if ((scene_.rainbows.empty() && scene_.fogs.empty()) || !inHollow(state.interiors)) return seen;
+    Color c{seen.rgb, 0.0, seen.transmit};
+    if (!scene_.rainbows.empty())
+        c = applyRainbows(scene_.rainbows, ray, depth, c, lookup_, [&ray] { return rayRandom(ray); });
+    if (!scene_.fogs.empty()) c = applyFogs(scene_.fogs, ray, depth, c, false, lookup_);
+    return {c.rgb, c.transmit};
 }
 
 Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const {
@@ -308,7 +345,14 @@ glm::dvec3 Tracer::lightContribution(std::size_t lightIndex, const Finish& finis
     }
     if (!light.shadowless) {
         std::optional<glm::dvec3>& cached = lightCache[lightIndex];
-        if (!cached) cached = lightThroughShadows(light, toLight, point, color, state);
+        if (!cached) {
+            cached = lightThroughShadows(light, toLight, point, color, state);
+            // A light with media_attenuation is dimmed by the fogs on its way (POV-Ray's
+            // ComputeShadowMedia). POV-Ray does so piece by piece between the objects the shadow ray
+            // passes, leaving out pieces inside solid ones; here over the whole way.
+            if (light.mediaAttenuation && light.mediaInteraction && !scene_.fogs.empty() && inHollow(state.interiors))
+                cached = applyFogs(scene_.fogs, {point, toLight.direction}, toLight.distance, Color{*cached}, true, lookup_).rgb;
+        }
         color = *cached;
     }
     if (isBlack(color)) return glm::dvec3(0.0);

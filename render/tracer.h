@@ -2,8 +2,8 @@
 // Follows one ray into the scene and returns the colour it brings back, as POV-Ray 3.7's Whitted
 // tracer does: the nearest surface, each texture layer lit by every light that reaches it (shadow rays
 // tinted by the filtering objects they pass), then the refracted and reflected rays, each traced in
-// turn until max_trace_level or until its weight falls below adc_bailout; the background for rays that
-// escape.
+// turn until max_trace_level or until its weight falls below adc_bailout; the sky sphere and the
+// background for rays that escape; rainbows and fogs over the way every ray went.
 
 #include "geometry/bounds.h"
 #include "geometry/ray.h"
@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <unordered_set>
 #include <vector>
 
 namespace povtrace {
@@ -45,6 +46,7 @@ private:
         bool empty() const { return count_ == 0; }
         int size() const { return count_; }
         const Interior* innermost() const { return items_[count_ - 1]; }
+        const Interior* at(int i) const { return items_[i]; }
         bool contains(const Interior* interior) const;
         void enter(const Interior* interior);
         bool leave(const Interior* interior);  // false if the ray was not inside it
@@ -70,7 +72,13 @@ private:
 
     Radiance traceRay(const Ray& ray, double weight, const RayState& state, bool continued) const;
     bool nearestHit(const Ray& ray, const RayState& state, Hit& hit) const;
-    Radiance background(const RayState& state) const;
+    // The colour of a ray that hits nothing: the sky sphere in front of the background.
+    Radiance background(const Ray& ray, const RayState& state) const;
+    // What the rainbows and fogs do to the colour a ray brought back from `depth` along it.
+    Radiance throughAtmosphere(const Ray& ray, double depth, const Radiance& seen, const RayState& state) const;
+    // Whether every interior the ray is in is hollow: only then does the atmosphere fill its way
+    // (POV-Ray's hollow rays).
+    bool inHollow(const Interiors& interiors) const;
 
     // The lit colour of the surface a ray hit.
     Radiance surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const;
@@ -115,6 +123,7 @@ private:
     std::unique_ptr<ObjectIndex> index_;  // over drawn_
     std::uint64_t id_ = 0;                // tells this tracer's per-thread caches from another's
     LookupSettings lookup_;  // the scene's gamma, for looking images up
+    std::unordered_set<const Interior*> solidInteriors_;  // those of objects not declared hollow
 };
 
 // The ray through image position (x, y), in pixels from the top-left corner of the picture.

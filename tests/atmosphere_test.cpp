@@ -241,13 +241,12 @@ TEST(Rainbow, JitterMovesTheIndex) {
 
 TEST(Sky, BackgroundAloneWithAndWithoutAlpha) {
     const Color background{glm::dvec3(0.2, 0.4, 0.6), 0.5, 0.25};
-    // Without an alpha channel the background's filter and transmit are ignored.
-    expectColor(skyColor(std::nullopt, glm::dvec3(0, 0, 1), background, false, 3.7, LookupSettings{}),
-                glm::dvec3(0.2, 0.4, 0.6), 0.0, 0.0);
-    // With one, it shows 1 - filter - transmit of its colour, and lets (rgb * filter + transmit) through.
+    // With or without an alpha channel (as POV-Ray 3.7.0.10 draws it), it shows 1 - filter - transmit
+    // of its colour, and lets (rgb * filter + transmit) through.
     const double through = 0.297 * 0.35 + 0.589 * 0.45 + 0.114 * 0.55;
-    expectColor(skyColor(std::nullopt, glm::dvec3(0, 0, 1), background, true, 3.7, LookupSettings{}),
-                glm::dvec3(0.05, 0.1, 0.15), 0.0, through);
+    for (const bool alpha : {false, true})
+        expectColor(skyColor(std::nullopt, glm::dvec3(0, 0, 1), background, alpha, 3.7, LookupSettings{}),
+                    glm::dvec3(0.05, 0.1, 0.15), 0.0, through);
     // POV-Ray 3.6's sky: the background as it is, or clear black with an alpha channel.
     expectColor(skyColor(std::nullopt, glm::dvec3(0, 0, 1), background, false, 3.6, LookupSettings{}),
                 glm::dvec3(0.2, 0.4, 0.6), 0.5, 0.25);
