@@ -286,11 +286,30 @@ private:
         case Keyword::Z: return axis(2);
         case Keyword::Pi: return constant(M_PI);
         case Keyword::Tau: return constant(2.0 * M_PI);
-        case Keyword::Clock: return constant(parser_.options_.frame.clock);
         default: break;
         }
+        if (const auto value = frameConstant(token.keyword)) return constant(*value);
         if (const auto builtin = functionBuiltin(token.keyword)) return parseBuiltin(token, *builtin);
         parser_.unexpected(token, "an operand (a number, a parameter, a declared float or a function call)");
+    }
+
+    // The animation's and the picture's numbers that a function may name, as POV-Ray's function
+    // compiler takes them: constants fixed when the function is declared. (version, clock_on and
+    // the boolean words are not among them: POV-Ray rejects those in a function.)
+    std::optional<double> frameConstant(Keyword keyword) const {
+        const auto& frame = parser_.options_.frame;
+        switch (keyword) {
+        case Keyword::Clock: return frame.clock;
+        case Keyword::ClockDelta: return frame.clockDelta;
+        case Keyword::InitialClock: return frame.initialClock;
+        case Keyword::FinalClock: return frame.finalClock;
+        case Keyword::FrameNumber: return double(frame.frameNumber);
+        case Keyword::InitialFrame: return double(frame.initialFrame);
+        case Keyword::FinalFrame: return double(frame.finalFrame);
+        case Keyword::ImageWidth: return double(parser_.options_.imageWidth);
+        case Keyword::ImageHeight: return double(parser_.options_.imageHeight);
+        default: return std::nullopt;
+        }
     }
 
     int axis(int which) {
