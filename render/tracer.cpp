@@ -117,6 +117,19 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
             for (const SceneObject& child : csg->children) self(self, child, child.interior.has_value());
     };
     for (const SceneObject& object : scene.objects) noteSolid(noteSolid, object, true);
+    const Camera& camera = scene.camera;
+    cameraOrigins_ = {camera.location, camera.location};
+    if (camera.projection == Projection::Orthographic) {
+        // A tenth more than the picture on every side covers anti-aliasing's samples beyond the edge.
+        const glm::dvec3 reach = 0.6 * (glm::abs(camera.right) + glm::abs(camera.up));
+        cameraOrigins_ = {camera.location - reach, camera.location + reach};
+    }
+    for (const Drawn& drawn : drawn_) {
+        if (glm::all(glm::lessThanEqual(drawn.box.minimum, cameraOrigins_.maximum)) &&
+            glm::all(glm::lessThanEqual(cameraOrigins_.minimum, drawn.box.maximum)))
+            aroundCamera_.push_back(&drawn);
+    }
+    cameraInteriors_ = containing(camera.location);
     std::vector<BoundingBox> boxes;
     boxes.reserve(drawn_.size());
     for (const Drawn& drawn : drawn_) boxes.push_back(drawn.box);
@@ -155,6 +168,7 @@ bool mayHit(const BoundingBox& box, const Ray& ray, double maxDistance) {
 glm::dvec4 Tracer::trace(const Ray& ray) const {
     RayState state;
     state.alphaBackground = alphaBackground_;
+    state.interiors = ray.origin == scene_.camera.location ? cameraInteriors_ : containing(ray.origin);
     const Radiance r = traceRay(ray, 1.0, state, false);
     return {r.rgb, 1.0 - r.transmit};
 }
@@ -190,6 +204,22 @@ Tracer::Radiance Tracer::background(const Ray& ray, const RayState& state) const
     const Color sky = skyColor(scene_.skySphere, ray.direction, scene_.background, state.alphaBackground,
                                scene_.languageVersion, lookup_);
     return {sky.rgb, sky.transmit};
+}
+
+Tracer::Interiors Tracer::containing(const glm::dvec3& point) const {
+    Interiors interiors;
+    const auto within = [&point](const BoundingBox& box) {
+        return glm::all(glm::lessThanEqual(box.minimum, point)) && glm::all(glm::lessThanEqual(point, box.maximum));
+    };
+    const auto test = [&](const Drawn& drawn) {
+        if (within(drawn.box) && inside(*drawn.object, point)) interiors.enter(appearances_.of(drawn.object).interior);
+    };
+    if (within(cameraOrigins_)) {
+        for (const Drawn* drawn : aroundCamera_) test(*drawn);
+    } else {
+        for (const Drawn& drawn : drawn_) test(drawn);
+    }
+    return interiors;
 }
 
 bool Tracer::inHollow(const Interiors& interiors) const {

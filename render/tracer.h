@@ -79,6 +79,9 @@ private:
     // Whether every interior the ray is in is hollow: only then does the atmosphere fill its way
     // (POV-Ray's hollow rays).
     bool inHollow(const Interiors& interiors) const;
+    // The interiors of the objects around `point`, where a ray from the camera starts (POV-Ray's
+    // InitRayContainerState): refraction and the atmosphere start from them.
+    Interiors containing(const glm::dvec3& point) const;
 
     // The lit colour of the surface a ray hit.
     Radiance surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const;
@@ -124,6 +127,11 @@ private:
     std::uint64_t id_ = 0;                // tells this tracer's per-thread caches from another's
     LookupSettings lookup_;  // the scene's gamma, for looking images up
     std::unordered_set<const Interior*> solidInteriors_;  // those of objects not declared hollow
+    Interiors cameraInteriors_;  // containing(camera location), shared by the rays of a perspective camera
+    // Where camera rays start (a point, or an orthographic camera's rectangle with a margin) and the
+    // drawn objects whose boxes reach there: the only ones containing() needs to test for them.
+    BoundingBox cameraOrigins_;
+    std::vector<const Drawn*> aroundCamera_;
 };
 
 // The ray through image position (x, y), in pixels from the top-left corner of the picture.
