@@ -12,6 +12,8 @@ add_library(povtrace_app STATIC
   animation.cpp
   debug_stream.cpp
   render_job.cpp
+  progress_line.cpp
+  render_statistics.cpp
   render_command.cpp
   compare_command.cpp
   reference_renderer.cpp

@@ -81,9 +81,31 @@ bool splitFlags(const std::vector<std::string>& arguments, CompareFlags& flags, 
 
 }  // namespace
 
+// povtrace compare --images OURS THEIRS [--tolerance T] [--max-fraction F]: two pictures already
+// made (bench/ renders both programs itself and compares what they wrote).
+int compareFiles(const std::vector<std::string>& files, const CompareFlags& flags) {
+    if (files.size() != 2) {
+        std::cerr << "povtrace compare: error: --images needs two picture files\n";
+        return 2;
+    }
+    try {
+        const Comparison comparison = compareImages(readImage(files[0]), readImage(files[1]), flags.criteria);
+        const bool match = comparison.matches(flags.criteria);
+        std::cout << files[0] << ": " << (match ? "match" : "DIFFERENT") << ": " << describe(comparison, flags.criteria) << '\n';
+        return match ? 0 : 1;
+    } catch (const std::exception& error) {
+        std::cerr << "povtrace compare: error: " << error.what() << '\n';
+        return 2;
+    }
+}
+
 int runCompare(const std::vector<std::string>& arguments) {
     CompareFlags flags;
     std::vector<std::string> switches;
+    if (!arguments.empty() && arguments[0] == "--images") {
+        if (!splitFlags({arguments.begin() + 1, arguments.end()}, flags, switches)) return 2;
+        return compareFiles(switches, flags);
+    }
     if (!splitFlags(arguments, flags, switches)) return 2;
     const auto options = readOptions(switches);
     if (!options) return 2;

@@ -399,6 +399,17 @@ void setDebugFile(Setting& s) {
 
 // Options that do not change povtrace's picture: checked as POV-Ray checks them, then dropped.
 void ignore(Setting&) {}
+
+void setVerbose(Setting& s) {
+    const bool on = s.fromSwitch ? s.on : s.boolean();
+    s.options.verbose = on;
+    s.options.progress = on;
+}
+
+// +GS[file] keeps the statistics on the console (no file is written); -GS turns them off.
+void setStatisticFile(Setting& s) {
+    if (s.fromSwitch) s.options.statistics = s.on;
+}
 void ignoreBool(Setting& s) {
     if (!s.fromSwitch) s.boolean();
 }
@@ -475,7 +486,7 @@ const OptionSpec kOptions[] = {
     {"Video_Mode", "D", Param::Optional, &Options::display, ignore},  // +D0T: mode 0, palette T
     {"Palette", nullptr, Param::None, nullptr, ignore},
     {"Display_Gamma", nullptr, Param::None, nullptr, setDisplayGamma},
-    {"Verbose", "V", Param::None, &Options::verbose, nullptr},
+    {"Verbose", "V", Param::None, &Options::verbose, setVerbose},
     {"Pause_When_Done", "P", Param::None, &Options::pauseWhenDone, nullptr},
 
     // Accepted and ignored: they tune speed, memory or console output, not the picture.
@@ -487,8 +498,8 @@ const OptionSpec kOptions[] = {
     {"Fatal_File", "GF", Param::Optional, nullptr, ignore},
     {"Render_Console", nullptr, Param::None, nullptr, ignoreBool},
     {"Render_File", "GR", Param::Optional, nullptr, ignore},
-    {"Statistic_Console", nullptr, Param::None, nullptr, ignoreBool},
-    {"Statistic_File", "GS", Param::Optional, nullptr, ignore},
+    {"Statistic_Console", nullptr, Param::None, &Options::statistics, nullptr},
+    {"Statistic_File", "GS", Param::Optional, nullptr, setStatisticFile},
     {"Warning_Console", nullptr, Param::None, nullptr, ignoreBool},
     {"Warning_File", "GW", Param::Optional, nullptr, ignore},
     {"Append_File", "GP", Param::None, nullptr, ignoreBool},

@@ -50,6 +50,9 @@ struct Options {
 
     bool display = false;        // +D / Display (+D0T etc. accepted): povtrace never opens a window
     bool verbose = false;        // +V / Verbose
+    // A progress line on stderr while tracing, when stderr is a terminal; -V / Verbose=off turns it off.
+    bool progress = true;
+    bool statistics = true;      // Statistic_Console / -GS: POV-Ray's render statistics after the picture
     bool pauseWhenDone = false;  // +P / Pause_When_Done: accepted, nothing to wait for
 
     std::optional<double> displayGamma;    // Display_Gamma; unset: sRGB (Display_Gamma=sRGB unsets it)

@@ -1,6 +1,7 @@
 #include "app/render_command.h"
 
 #include "app/render_job.h"
+#include "app/render_statistics.h"
 #include "lexer/diagnostic.h"
 
 #include <iomanip>
@@ -12,6 +13,7 @@ namespace povtrace {
 const char* const kUsage = R"(usage: povtrace [switches] [scene.pov] [file.ini ...]
        povtrace compare scene.pov [switches] [--tolerance T] [--max-fraction F]
                         [--sheet FILE] [--reference-cache DIR]
+       povtrace compare --images ours.png theirs.png [--tolerance T] [--max-fraction F]
 
 Switches are POV-Ray's: +Iscene.pov +Oout.png +W320 +H240 +A0.3 +AM2 +R3 +J -J +WT4 +Lpath
 +FN +FN16 +FT +FP +FE +FH +UA +D -D +V -V +P +K1.0 +SR +ER +SC +EC Declare=Name=Value,
@@ -65,6 +67,7 @@ int runRender(const std::vector<std::string>& arguments) {
                 writeImage(path, picture.image, picture.write);
                 if (options->verbose) std::cerr << "povtrace: wrote " << path.string() << '\n';
             }
+            if (options->statistics) printStatistics(std::cerr, picture, options->width, options->height);
             // As POV-Ray's statistics, for tools that compare the two (bench/, the conformance run).
             std::cerr << "povtrace: parse time " << std::fixed << std::setprecision(3) << picture.parseSeconds
                       << " s, trace time " << picture.traceSeconds << " s\n" << std::defaultfloat;

@@ -1,6 +1,7 @@
 #include "app/render_job.h"
 
 #include "app/default_scene.h"
+#include "app/progress_line.h"
 #include "lexer/diagnostic.h"
 #include "parser/parser.h"
 #include "render/gamma.h"
@@ -11,6 +12,8 @@
 #include <iostream>
 #include <ostream>
 #include <stdexcept>
+
+#include <unistd.h>
 
 #ifndef POVTRACE_INCLUDE_DIR
 #define POVTRACE_INCLUDE_DIR "/usr/share/povray-3.7/include"
@@ -115,7 +118,11 @@ RenderedPicture renderPicture(const Options& options, const AnimationFrame& fram
     for (const Diagnostic& warning : parsed.warnings) log << formatDiagnostic(warning, sources);
 
     RenderedPicture picture;
-    picture.image = render(parsed.scene, renderSettingsFor(options));
+    RenderSettings settings = renderSettingsFor(options);
+    ProgressLine progress(options.progress && isatty(STDERR_FILENO));
+    if (progress.shown()) settings.progress = [&progress](std::size_t done, std::size_t all) { progress.update(done, all); };
+    picture.image = render(parsed.scene, settings, &picture.report);
+    progress.finish();
     picture.parseSeconds = std::chrono::duration<double>(traceStart - parseStart).count();
     picture.traceSeconds = std::chrono::duration<double>(Clock::now() - traceStart).count();
     picture.write = writeSettingsFor(options);

@@ -7,6 +7,7 @@
 #include "app/options.h"
 #include "image/image_io.h"
 #include "lexer/source.h"
+#include "render/renderer.h"
 
 #include <filesystem>
 #include <iosfwd>
@@ -18,6 +19,7 @@ struct RenderedPicture {
     WriteSettings write;
     double parseSeconds = 0;  // wall time of parsing, and of tracing
     double traceSeconds = 0;
+    RenderReport report;  // what the renderer counted
 };
 
 // The scene file the options name, with POV-Ray's implied ".pov" when the name as given does not exist.

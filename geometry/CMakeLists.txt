@@ -5,6 +5,8 @@ add_library(povtrace_geometry STATIC
   shape_hits.cpp
   intersect.cpp
   bounds.cpp
+  kd_tree.cpp
+  statistics.cpp
 )
 target_include_directories(povtrace_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(povtrace_geometry PUBLIC povtrace_scene)
+target_link_libraries(povtrace_geometry PUBLIC povtrace_scene PRIVATE TBB::tbb)

@@ -24,6 +24,13 @@ struct BoundingBox {
 // POV-Ray's box for what it cannot bound.
 constexpr double kUnboundedExtent = 1e10;
 
+// Whether the box reaches POV-Ray's "infinite" extent along some axis.
+inline bool isUnbounded(const BoundingBox& box) {
+    for (int axis = 0; axis < 3; ++axis)
+        if (box.maximum[axis] >= kUnboundedExtent || box.minimum[axis] <= -kUnboundedExtent) return true;
+    return false;
+}
+
 // The object's box in the space its transformation maps into.
 BoundingBox bounds(const SceneObject& object);
 

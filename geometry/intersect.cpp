@@ -5,10 +5,41 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <deque>
 
 namespace povtrace {
 
 namespace {
+
+// Scratch lists for the hits of one call, reused across calls on this thread so that finding a hit
+// allocates nothing once the lists have grown. CSG nests calls: each level borrows its own list.
+template <typename Hit>
+class ScratchHits {
+public:
+    ScratchHits() : list_(take()) { list_.clear(); }
+    ~ScratchHits() { --depth(); }
+    ScratchHits(const ScratchHits&) = delete;
+    ScratchHits& operator=(const ScratchHits&) = delete;
+    std::vector<Hit>& operator*() { return list_; }
+    std::vector<Hit>* operator->() { return &list_; }
+
+private:
+    // A deque: a deeper level adding its list leaves the shallower levels' lists where they are.
+    static std::deque<std::vector<Hit>>& pool() {
+        thread_local std::deque<std::vector<Hit>> lists;
+        return lists;
+    }
+    static std::size_t& depth() {
+        thread_local std::size_t d = 0;
+        return d;
+    }
+    static std::vector<Hit>& take() {
+        auto& lists = pool();
+        if (depth() == lists.size()) lists.emplace_back();
+        return lists[depth()++];
+    }
+    std::vector<Hit>& list_;
+};
 
 // Whether the point on child `skip`'s surface lies where the CSG keeps surface: inside every other
 // child for an intersection, outside every other child for a merge. For a difference the children
@@ -31,15 +62,15 @@ bool csgKeeps(const Csg& csg, std::size_t skip, const glm::dvec3& p) {
 void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, std::vector<SurfaceHit>& hits) {
     const auto* csg = std::get_if<Csg>(&object.shape);
     if (!csg) {
-        std::vector<LocalHit> found;
-        shapeHits(object.shape, ray, lo, hi, found);
-        for (const LocalHit& hit : found) hits.push_back({hit.distance, hit.normal, &object});
+        ScratchHits<LocalHit> found;
+        shapeHits(object.shape, ray, lo, hi, *found);
+        for (const LocalHit& hit : *found) hits.push_back({hit.distance, hit.normal, &object});
         return;
     }
     for (std::size_t i = 0; i < csg->children.size(); ++i) {
-        std::vector<SurfaceHit> childHits;
-        allHits(csg->children[i], ray, lo, hi, childHits);
-        for (SurfaceHit& hit : childHits) {
+        ScratchHits<SurfaceHit> childHits;
+        allHits(csg->children[i], ray, lo, hi, *childHits);
+        for (SurfaceHit& hit : *childHits) {
             if (!csgKeeps(*csg, i, ray.at(hit.distance))) continue;
             // The subtracted children's surfaces face into them.
             if (csg->kind == CsgKind::Difference && i > 0) hit.normal = -hit.normal;
@@ -53,9 +84,9 @@ void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, 
 void allHits(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance,
              std::vector<SurfaceHit>& hits) {
     const Ray local{object.transform.inversePoint(ray.origin), object.transform.inverseDirection(ray.direction)};
-    std::vector<SurfaceHit> found;
-    localHits(object, local, minDistance, maxDistance, found);
-    for (SurfaceHit& hit : found) {
+    ScratchHits<SurfaceHit> found;
+    localHits(object, local, minDistance, maxDistance, *found);
+    for (SurfaceHit& hit : *found) {
         if (!object.clippedBy.empty()) {
             const glm::dvec3 p = local.at(hit.distance);
             const bool kept = std::all_of(object.clippedBy.begin(), object.clippedBy.end(),
@@ -72,7 +103,8 @@ void allHits(const SceneObject& object, const Ray& ray, double minDistance, doub
 }
 
 std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance) {
-    std::vector<SurfaceHit> hits;
+    ScratchHits<SurfaceHit> scratch;
+    std::vector<SurfaceHit>& hits = *scratch;
     allHits(object, ray, minDistance, maxDistance, hits);
     if (hits.empty()) return std::nullopt;
     return *std::min_element(hits.begin(), hits.end(),

@@ -1,6 +1,7 @@
 #include "geometry/shape_hits.h"
 
 #include "geometry/roots.h"
+#include "geometry/statistics.h"
 
 #include <glm/geometric.hpp>
 
@@ -298,7 +299,9 @@ bool hasSurface(const Shape& shape) {
            std::holds_alternative<Quadric>(shape) || std::holds_alternative<Mesh>(shape);
 }
 
-void shapeHits(const Shape& shape, const Ray& ray, double lo, double hi, std::vector<LocalHit>& hits) {
+namespace {
+
+void hitsOf(const Shape& shape, const Ray& ray, double lo, double hi, std::vector<LocalHit>& hits) {
     if (const auto* s = std::get_if<Sphere>(&shape)) return sphereHits(*s, ray, lo, hi, hits);
     if (const auto* s = std::get_if<Plane>(&shape)) return planeHits(*s, ray, lo, hi, hits);
     if (const auto* s = std::get_if<Box>(&shape)) return boxHits(*s, ray, lo, hi, hits);
@@ -313,6 +316,14 @@ void shapeHits(const Shape& shape, const Ray& ray, double lo, double hi, std::ve
     if (const auto* s = std::get_if<Polygon>(&shape)) return polygonHits(*s, ray, lo, hi, hits);
     if (const auto* s = std::get_if<Quadric>(&shape)) return quadricHits(*s, ray, lo, hi, hits);
     if (const auto* s = std::get_if<Mesh>(&shape)) return meshHits(*s, ray, lo, hi, hits);
+}
+
+}  // namespace
+
+void shapeHits(const Shape& shape, const Ray& ray, double lo, double hi, std::vector<LocalHit>& hits) {
+    const std::size_t before = hits.size();
+    hitsOf(shape, ray, lo, hi, hits);
+    threadStatistics().countTest(shape, hits.size() > before);
 }
 
 bool shapeInside(const Shape& shape, const glm::dvec3& p) {

@@ -12,7 +12,10 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <mutex>
 
 namespace povtrace {
 
@@ -73,6 +76,8 @@ public:
         if (aa.method == 2) return renderRecursive(block, out);
         renderNonRecursive(block, out);
     }
+
+    void describeIndex(RenderReport& report) const { tracer_.describeIndex(report.objects, report.unboundedObjects, report.tree); }
 
 private:
     // POV-Ray's pixel coordinates: an integer (x, y) is the centre of that pixel.
@@ -234,10 +239,14 @@ private:
 
 }  // namespace
 
-Image render(const Scene& scene, const RenderSettings& settings) {
+Image render(const Scene& scene, const RenderSettings& settings, RenderReport* report) {
+    using Clock = std::chrono::steady_clock;
+    resetStatistics();
+    const auto buildStart = Clock::now();
     const GammaPolicy gamma = gammaPolicy(scene);
     const PixelRegion region = clippedRegion(settings);
     const BlockRenderer renderer(scene, settings, gamma);
+    const auto traceStart = Clock::now();
 
     std::vector<Block> blocks;
     for (int top = region.startRow; top < region.endRow; top += kBlockSize)
@@ -248,12 +257,29 @@ Image render(const Scene& scene, const RenderSettings& settings) {
     std::vector<Sample> samples(std::size_t(settings.width) * settings.height, Sample(0, 0, 0, 1));
     const int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
     tbb::task_arena arena(threads);
+    std::atomic<std::size_t> blocksDone{0};
+    std::mutex progressMutex;
     arena.execute([&] {
         // One block per task: blocks never share pixels, so the picture cannot depend on the schedule.
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t b = range.begin(); b < range.end(); ++b) renderer.render(blocks[b], samples);
+            for (std::size_t b = range.begin(); b < range.end(); ++b) {
+                renderer.render(blocks[b], samples);
+                const std::size_t done = ++blocksDone;
+                if (settings.progress) {
+                    const std::lock_guard lock(progressMutex);
+                    settings.progress(done, blocks.size());
+                }
+            }
         });
     });
+    if (report) {
+        report->buildSeconds = std::chrono::duration<double>(traceStart - buildStart).count();
+        report->traceSeconds = std::chrono::duration<double>(Clock::now() - traceStart).count();
+        report->threads = threads;
+        report->pixels = std::size_t(region.endColumn - region.startColumn) * std::size_t(region.endRow - region.startRow);
+        report->statistics = collectStatistics();
+        renderer.describeIndex(*report);
+    }
 
     Image image(settings.width, settings.height);
     for (std::size_t i = 0; i < samples.size(); ++i) {

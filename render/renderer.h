@@ -1,8 +1,12 @@
 #pragma once
 // Turns a scene into a picture: one primary ray per pixel (more with anti-aliasing), traced and shaded.
 
+#include "geometry/kd_tree.h"
+#include "geometry/statistics.h"
 #include "image/image.h"
 #include "scene/scene.h"
+
+#include <functional>
 
 namespace povtrace {
 
@@ -28,9 +32,22 @@ struct RenderSettings {
     AntialiasSettings antialias;
     int threads = 0;  // 0: every core
     bool outputAlpha = false;
+    // Called as blocks of the picture are finished (from any thread, one call at a time).
+    std::function<void(std::size_t blocksDone, std::size_t blocks)> progress;
+};
+
+// What a render did, for the statistics: POV-Ray's "bounding time" (building the kd-tree) and
+// trace time, the tree's shape, and the counters of geometry/statistics.h.
+struct RenderReport {
+    double buildSeconds = 0, traceSeconds = 0;
+    int threads = 0;
+    std::size_t pixels = 0;
+    std::size_t objects = 0, unboundedObjects = 0;
+    KdTree::Shape tree;
+    Statistics statistics;
 };
 
 // A picture in linear light (or in the scene's own values where gamma handling is off).
-Image render(const Scene& scene, const RenderSettings& settings);
+Image render(const Scene& scene, const RenderSettings& settings, RenderReport* report = nullptr);
 
 }  // namespace povtrace

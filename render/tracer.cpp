@@ -1,6 +1,7 @@
 #include "render/tracer.h"
 
 #include "geometry/intersect.h"
+#include "geometry/statistics.h"
 #include "render/atmosphere.h"
 #include "render/finish_terms.h"
 #include "render/gamma.h"
@@ -117,6 +118,10 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
             for (const SceneObject& child : csg->children) self(self, child, child.interior.has_value());
     };
     for (const SceneObject& object : scene.objects) noteSolid(noteSolid, object, true);
+    // Two surfaces at the same distance: the first in this order is seen (see NearestHit). Unbounded
+    // objects come first, so that a plane wins over a box standing on it, as in POV-Ray's pictures
+    // (measured on scenes/refraction_glass.pov); the others keep the scene's order.
+    std::stable_partition(drawn_.begin(), drawn_.end(), [](const Drawn& d) { return isUnbounded(d.box); });
     const Camera& camera = scene.camera;
     cameraOrigins_ = {camera.location, camera.location};
     if (camera.projection == Projection::Orthographic) {
@@ -142,10 +147,16 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
     lookup_.noiseGenerator = scene.globals.noiseGenerator.value_or(scene.languageVersion < 3.5 ? 1 : 2);
 }
 
+void Tracer::describeIndex(std::size_t& objects, std::size_t& unbounded, KdTree::Shape& tree) const {
+    objects = drawn_.size();
+    unbounded = index_->unboundedCount();
+    tree = index_->tree() ? index_->tree()->shape() : KdTree::Shape{};
+}
+
 namespace {
 
 // Whether the ray passes through the box within (0, maxDistance): slabs, as for a box shape.
-bool mayHit(const BoundingBox& box, const Ray& ray, double maxDistance) {
+bool slabsHit(const BoundingBox& box, const Ray& ray, double maxDistance) {
     if (box.maximum.x >= kUnboundedExtent || box.minimum.x <= -kUnboundedExtent) return true;
     double tNear = 0, tFar = maxDistance;
     for (int axis = 0; axis < 3; ++axis) {
@@ -163,40 +174,71 @@ bool mayHit(const BoundingBox& box, const Ray& ray, double maxDistance) {
     return true;
 }
 
+bool mayHit(const BoundingBox& box, const Ray& ray, double maxDistance) {
+    const bool hit = slabsHit(box, ray, maxDistance);
+    threadStatistics().countTest(Extra::BoundingBox, hit);
+    return hit;
+}
+
 }  // namespace
 
 glm::dvec4 Tracer::trace(const Ray& ray) const {
     RayState state;
     state.alphaBackground = alphaBackground_;
     state.interiors = ray.origin == scene_.camera.location ? cameraInteriors_ : containing(ray.origin);
-    const Radiance r = traceRay(ray, 1.0, state, false);
+    const Radiance r = traceRay(ray, 1.0, state, RayKind::Camera);
     return {r.rgb, 1.0 - r.transmit};
 }
 
-Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState& state, bool continued) const {
+Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState& state, RayKind kind) const {
     if (state.level >= scene_.globals.maxTraceLevel || weight < scene_.globals.adcBailout) return {};
+    threadStatistics().countRay(kind);
     Hit hit;
     const bool found = nearestHit(ray, state, hit);
     RayState here = state;
     // A ray that only carries on through a surface (no bending) does not count as a new level.
-    if (!continued) ++here.level;
+    if (kind != RayKind::Transmitted) ++here.level;
     const Radiance seen = found ? surfaceColor(ray, hit, weight, here) : background(ray, here);
     return throughAtmosphere(ray, found ? hit.distance : kNoHitDepth, seen, state);
 }
 
-bool Tracer::nearestHit(const Ray& ray, const RayState& state, Hit& hit) const {
-    double nearest = kInfinity;
-    index_->forEachCandidate(ray, nearest, [&](std::uint32_t item, double& maxDistance) {
-        const Drawn& drawn = drawn_[item];
-        const SceneObject& object = *drawn.object;
-        if ((state.image && object.noImage) || (state.reflected && object.noReflection)) return true;
-        if (!mayHit(drawn.box, ray, maxDistance)) return true;
-        if (auto found = povtrace::nearestHit(object, ray, kMinHitDistance, maxDistance)) {
+// The nearest hit among the objects the index offers, as a loop over all of them in order would
+// find it: of two hits at the same distance the object earlier in drawn_ wins, whichever the index
+// offers first.
+struct Tracer::NearestHit {
+    const Tracer& tracer;
+    const Ray& ray;
+    double minDistance;
+    Hit hit;
+    std::int64_t item = -1;
+
+    // Tests the drawn object `index` against the ray up to maxDistance, and keeps its hit if nearer.
+    template <typename Skip>
+    void test(std::uint32_t index, double& maxDistance, Skip&& skip) {
+        const Drawn& drawn = tracer.drawn_[index];
+        if (skip(*drawn.object)) return;
+        const bool winsTies = item >= 0 && index < item;
+        const double limit = winsTies ? std::nextafter(maxDistance, kInfinity) : maxDistance;
+        if (!mayHit(drawn.box, ray, limit)) return;
+        if (auto found = povtrace::nearestHit(*drawn.object, ray, minDistance, limit)) {
             maxDistance = found->distance;
             hit = {found->object, found->distance, found->normal};
+            item = index;
         }
+    }
+};
+
+bool Tracer::nearestHit(const Ray& ray, const RayState& state, Hit& hit) const {
+    double nearest = kInfinity;
+    NearestHit search{*this, ray, kMinHitDistance, {}, -1};
+    const auto hidden = [&](const SceneObject& object) {
+        return (state.image && object.noImage) || (state.reflected && object.noReflection);
+    };
+    index_->forEachCandidate(ray, nearest, [&](std::uint32_t item, double& maxDistance) {
+        search.test(item, maxDistance, hidden);
         return true;
     });
+    hit = search.hit;
     return hit.primitive != nullptr;
 }
 
@@ -421,7 +463,7 @@ Tracer::Radiance Tracer::reflect(const Finish&, const glm::dvec3& point, const R
     next.image = false;
     next.reflected = true;
     next.alphaBackground = false;
-    return traceRay({point, glm::normalize(direction)}, weight, next, false);
+    return traceRay({point, glm::normalize(direction)}, weight, next, RayKind::Reflected);
 }
 
 Tracer::Radiance Tracer::refract(const Finish& finish, const Interior* interior, const glm::dvec3& point, const Ray& ray,
@@ -445,7 +487,7 @@ Tracer::Radiance Tracer::refract(const Finish& finish, const Interior* interior,
         inside.enter(interior);
     }
     totalReflection = false;
-    if (std::fabs(ior - 1.0) < kEpsilon) return traceRay({point, ray.direction}, weight, next, true);
+    if (std::fabs(ior - 1.0) < kEpsilon) return traceRay({point, ray.direction}, weight, next, RayKind::Transmitted);
 
     double n = glm::dot(ray.direction, normal);
     glm::dvec3 facing = normal;
@@ -458,7 +500,7 @@ Tracer::Radiance Tracer::refract(const Finish& finish, const Interior* interior,
         return reflect(finish, point, ray, normal, rawNormal, weight, state);
     }
     t = ior * n - std::sqrt(t);
-    return traceRay({point, ior * ray.direction + t * facing}, weight, next, false);
+    return traceRay({point, ior * ray.direction + t * facing}, weight, next, RayKind::Refracted);
 }
 
 glm::dvec3 Tracer::lightThroughShadows(const LightSource& light, const LightRay& toLight, const glm::dvec3& point,
@@ -493,31 +535,38 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
             fromInside && appearance.interiorTexture ? appearance.interiorTexture : appearance.texture;
         return shadowFilter(*texture, ray.at(hit.distance), hit, interiors);
     };
+    threadStatistics().countRay(RayKind::Shadow);
     if (blocker >= 0) {
         const auto found = povtrace::nearestHit(*drawn_[blocker].object, ray, kShadowTolerance, distance);
-        if (found && found->distance < distance - kShadowTolerance &&
-            isBlack(filterAt({found->object, found->distance, found->normal})))
-            return glm::dvec3(0.0);
+        const bool blocks = found && found->distance < distance - kShadowTolerance &&
+                            isBlack(filterAt({found->object, found->distance, found->normal}));
+        threadStatistics().countTest(Extra::ShadowCacheHit, blocks);
+        if (blocks) return glm::dvec3(0.0);
     }
     bool filtered = false;  // light passed a clear object already
     for (;;) {
-        Hit hit;
-        std::int64_t hitItem = -1;
-        double nearest = distance;
+        // The nearest object on the way, unless an opaque one turns up first: that one leaves the
+        // light black whatever lies before it, and the walk can stop there.
+        NearestHit search{*this, ray, kShadowTolerance, {}, -1};
+        bool blocked = false;
+        double nearest = distance - kShadowTolerance;
+        const auto passes = [](const SceneObject& object) { return object.noShadow; };
         index_->forEachCandidate(ray, nearest, [&](std::uint32_t item, double& maxDistance) {
-            const Drawn& drawn = drawn_[item];
-            if (drawn.object->noShadow || !mayHit(drawn.box, ray, maxDistance)) return true;
-            if (auto found = povtrace::nearestHit(*drawn.object, ray, kShadowTolerance, maxDistance)) {
-                maxDistance = found->distance;
-                hit = {found->object, found->distance, found->normal};
-                hitItem = item;
-            }
-            return true;
+            const std::int64_t before = search.item;
+            search.test(item, maxDistance, passes);
+            if (search.item == before || !isBlack(filterAt(search.hit))) return true;
+            blocked = true;
+            return false;
         });
-        if (!hit.primitive || hit.distance >= distance - kShadowTolerance) return color;
+        if (blocked) {
+            blocker = search.item;
+            return glm::dvec3(0.0);
+        }
+        const Hit& hit = search.hit;
+        if (!hit.primitive) return color;
         color *= filterAt(hit);
         if (isBlack(color)) {
-            if (!filtered) blocker = hitItem;
+            if (!filtered) blocker = search.item;
             return glm::dvec3(0.0);
         }
         filtered = true;

@@ -7,6 +7,7 @@
 
 #include "geometry/bounds.h"
 #include "geometry/ray.h"
+#include "geometry/statistics.h"
 #include "render/appearance.h"
 #include "render/object_index.h"
 #include "scene/scene.h"
@@ -32,6 +33,9 @@ public:
 
     // RGB in working space and alpha (1 where a surface was hit or the background is opaque).
     glm::dvec4 trace(const Ray& ray) const;
+
+    // How many objects are drawn, how many of them lie outside the kd-tree, and the tree's shape.
+    void describeIndex(std::size_t& objects, std::size_t& unbounded, KdTree::Shape& tree) const;
 
 private:
     // Colour with the transmittance that the alpha channel is made from.
@@ -70,7 +74,9 @@ private:
         glm::dvec3 normal{0.0};  // as the geometry gives it: out of the solid
     };
 
-    Radiance traceRay(const Ray& ray, double weight, const RayState& state, bool continued) const;
+    // `kind` says what made the ray, for the statistics; a transmitted ray (carrying on through a
+    // surface that does not bend it) does not count as a new trace level.
+    Radiance traceRay(const Ray& ray, double weight, const RayState& state, RayKind kind) const;
     bool nearestHit(const Ray& ray, const RayState& state, Hit& hit) const;
     // The colour of a ray that hits nothing: the sky sphere in front of the background.
     Radiance background(const Ray& ray, const RayState& state) const;
@@ -123,6 +129,7 @@ private:
         BoundingBox box;
     };
     std::vector<Drawn> drawn_;
+    struct NearestHit;
     std::unique_ptr<ObjectIndex> index_;  // over drawn_
     std::uint64_t id_ = 0;                // tells this tracer's per-thread caches from another's
     LookupSettings lookup_;  // the scene's gamma, for looking images up

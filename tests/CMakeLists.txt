@@ -10,6 +10,7 @@ add_executable(povtrace_unit_tests
   debug_stream_test.cpp
   function_test.cpp
   geometry_test.cpp
+  kd_tree_test.cpp
   finish_terms_test.cpp
   pattern_test.cpp
   normal_perturbation_test.cpp

@@ -1,0 +1,301 @@
+#include "geometry/kd_tree.h"
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace povtrace {
+
+namespace {
+
+// The surface-area heuristic's costs: stepping through a node, and testing one item. Items here are
+// whole objects or triangles, several times dearer than a step.
+constexpr double kTraversalCost = 1.0;
+constexpr double kIntersectionCost = 2.0;
+// A split that leaves one side empty cuts off empty space; it is favoured by this factor.
+constexpr double kEmptyBonus = 0.8;
+
+// Boxes are kept in single precision, rounded outwards, so that an event is 8 bytes.
+struct FloatBox {
+    float minimum[3], maximum[3];
+};
+
+float roundedDown(double v) {
+    float f = float(v);
+    return double(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float roundedUp(double v) {
+    float f = float(v);
+    return double(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+double area(const FloatBox& b) {
+    const double x = double(b.maximum[0]) - b.minimum[0], y = double(b.maximum[1]) - b.minimum[1],
+                 z = double(b.maximum[2]) - b.minimum[2];
+    return 2.0 * (x * y + y * z + z * x);
+}
+
+FloatBox overlap(const FloatBox& a, const FloatBox& b) {
+    FloatBox r;
+    for (int k = 0; k < 3; ++k) {
+        r.minimum[k] = std::max(a.minimum[k], b.minimum[k]);
+        r.maximum[k] = std::min(a.maximum[k], b.maximum[k]);
+    }
+    return r;
+}
+
+// Where an item's box begins or ends along one axis, or where it lies when flat along it. At one
+// position ends sort before flat items before starts, as the sweep needs them.
+enum class EventType : std::uint32_t { End = 0, Planar = 1, Start = 2 };
+
+struct Event {
+    float position;
+    std::uint32_t typeAndItem;  // type in the top two bits
+    Event(float p, EventType type, std::uint32_t item) : position(p), typeAndItem((std::uint32_t(type) << 30) | item) {}
+    EventType type() const { return EventType(typeAndItem >> 30); }
+    std::uint32_t item() const { return typeAndItem & 0x3fffffff; }
+    bool operator<(const Event& o) const {
+        return position < o.position || (position == o.position && typeAndItem < o.typeAndItem);
+    }
+};
+
+// One sorted event list per axis.
+using Events = std::array<std::vector<Event>, 3>;
+
+void addEvents(const FloatBox& box, std::uint32_t item, Events& events) {
+    for (int k = 0; k < 3; ++k) {
+        if (box.minimum[k] == box.maximum[k]) {
+            events[k].emplace_back(box.minimum[k], EventType::Planar, item);
+        } else {
+            events[k].emplace_back(box.minimum[k], EventType::Start, item);
+            events[k].emplace_back(box.maximum[k], EventType::End, item);
+        }
+    }
+}
+
+struct Split {
+    double cost = std::numeric_limits<double>::infinity();
+    int axis = -1;
+    float position = 0;
+    bool planarLeft = false;  // items lying in the plane go to the lower side
+};
+
+// The heuristic's cost of splitting `voxel` at `position` on `axis` with the given item counts,
+// the flat items put on the cheaper side.
+void consider(const FloatBox& voxel, double voxelArea, int axis, float position, std::size_t left,
+              std::size_t planar, std::size_t right, Split& best) {
+    // A plane on the voxel's face separates nothing.
+    if (position <= voxel.minimum[axis] || position >= voxel.maximum[axis]) return;
+    FloatBox lower = voxel, upper = voxel;
+    lower.maximum[axis] = position;
+    upper.minimum[axis] = position;
+    const double pLeft = area(lower) / voxelArea, pRight = area(upper) / voxelArea;
+    auto cost = [&](std::size_t nLeft, std::size_t nRight) {
+        const double bonus = nLeft == 0 || nRight == 0 ? kEmptyBonus : 1.0;
+        return bonus * (kTraversalCost + kIntersectionCost * (pLeft * double(nLeft) + pRight * double(nRight)));
+    };
+    const double toLeft = cost(left + planar, right), toRight = cost(left, right + planar);
+    const double c = std::min(toLeft, toRight);
+    if (c < best.cost) best = {c, axis, position, toLeft <= toRight};
+}
+
+}  // namespace
+
+struct KdTree::Mailbox {
+    std::vector<std::uint32_t> stamps;
+    std::uint32_t current = 0;
+};
+
+struct KdTree::Mailboxes {
+    std::size_t items = 0;
+    tbb::enumerable_thread_specific<Mailbox> perThread;
+};
+
+// The recursive build over per-node event lists; `side_` is scratch space, one entry per item.
+struct KdTree::Builder {
+    enum Side : std::uint8_t { Both, LeftOnly, RightOnly };
+
+    KdTree& tree;
+    std::vector<FloatBox> boxes;
+    std::vector<std::uint8_t> side;
+    int maxDepth = 0;
+
+    Split bestSplit(const Events& events, std::size_t count, const FloatBox& voxel) const {
+        Split best;
+        const double voxelArea = area(voxel);
+        if (!(voxelArea > 0)) return best;
+        for (int k = 0; k < 3; ++k) {
+            const std::vector<Event>& list = events[k];
+            std::size_t left = 0, right = count;
+            for (std::size_t i = 0; i < list.size();) {
+                const float position = list[i].position;
+                std::size_t ends = 0, planar = 0, starts = 0;
+                for (; i < list.size() && list[i].position == position && list[i].type() == EventType::End; ++i) ++ends;
+                for (; i < list.size() && list[i].position == position && list[i].type() == EventType::Planar; ++i) ++planar;
+                for (; i < list.size() && list[i].position == position && list[i].type() == EventType::Start; ++i) ++starts;
+                right -= planar + ends;
+                consider(voxel, voxelArea, k, position, left, planar, right, best);
+                left += starts + planar;
+            }
+        }
+        return best;
+    }
+
+    std::uint32_t makeLeaf(const Events& events) {
+        const std::uint32_t index = std::uint32_t(tree.nodes_.size());
+        Node leaf;
+        leaf.other = std::uint32_t(tree.items_.size());
+        // Each item once: its first event on the x axis is a start or a flat one.
+        for (const Event& e : events[0])
+            if (e.type() != EventType::End) tree.items_.push_back(e.item());
+        std::sort(tree.items_.begin() + leaf.other, tree.items_.end());
+        const std::uint32_t count = std::uint32_t(tree.items_.size()) - leaf.other;
+        leaf.axisOrCount = 3 + 4 * count;
+        tree.nodes_.push_back(leaf);
+        ++tree.shape_.leaves;
+        if (count == 0) ++tree.shape_.emptyLeaves;
+        tree.shape_.references += count;
+        return index;
+    }
+
+    std::uint32_t build(Events events, std::size_t count, const FloatBox& voxel, int depth) {
+        tree.shape_.depth = std::max(tree.shape_.depth, depth);
+        const Split split = count <= 1 || depth >= maxDepth ? Split{} : bestSplit(events, count, voxel);
+        if (split.axis < 0 || split.cost >= kIntersectionCost * double(count)) return makeLeaf(events);
+
+        // Which side each item lies on, from its events along the split axis.
+        const int axis = split.axis;
+        for (const Event& e : events[axis]) side[e.item()] = Both;
+        for (const Event& e : events[axis]) {
+            switch (e.type()) {
+            case EventType::End: if (e.position <= split.position) side[e.item()] = LeftOnly; break;
+            case EventType::Start: if (e.position >= split.position) side[e.item()] = RightOnly; break;
+            case EventType::Planar:
+                if (e.position < split.position || (e.position == split.position && split.planarLeft))
+                    side[e.item()] = LeftOnly;
+                else
+                    side[e.item()] = RightOnly;
+                break;
+            }
+        }
+        FloatBox lowerVoxel = voxel, upperVoxel = voxel;
+        lowerVoxel.maximum[axis] = split.position;
+        upperVoxel.minimum[axis] = split.position;
+
+        // Items on one side keep their events, still sorted; items on both are clipped to each
+        // child, and their new events (few: only the plane cuts them) are sorted and merged in.
+        Events lower, upper, lowerClipped, upperClipped;
+        std::size_t lowerCount = 0, upperCount = 0;
+        for (const Event& e : events[axis]) {
+            if (e.type() == EventType::End) continue;
+            switch (side[e.item()]) {
+            case LeftOnly: ++lowerCount; break;
+            case RightOnly: ++upperCount; break;
+            case Both:
+                ++lowerCount, ++upperCount;
+                addEvents(overlap(boxes[e.item()], lowerVoxel), e.item(), lowerClipped);
+                addEvents(overlap(boxes[e.item()], upperVoxel), e.item(), upperClipped);
+                break;
+            }
+        }
+        for (int k = 0; k < 3; ++k) {
+            for (const Event& e : events[k]) {
+                if (side[e.item()] == LeftOnly) lower[k].push_back(e);
+                else if (side[e.item()] == RightOnly) upper[k].push_back(e);
+            }
+            std::vector<Event>().swap(events[k]);
+            mergeIn(lower[k], lowerClipped[k]);
+            mergeIn(upper[k], upperClipped[k]);
+        }
+
+        const std::uint32_t index = std::uint32_t(tree.nodes_.size());
+        tree.nodes_.emplace_back();
+        build(std::move(lower), lowerCount, lowerVoxel, depth + 1);
+        const std::uint32_t second = build(std::move(upper), upperCount, upperVoxel, depth + 1);
+        Node& node = tree.nodes_[index];
+        node.split = split.position;
+        node.axisOrCount = std::uint32_t(axis);
+        node.other = second;
+        return index;
+    }
+
+    static void mergeIn(std::vector<Event>& sorted, std::vector<Event>& added) {
+        if (added.empty()) return;
+        std::sort(added.begin(), added.end());
+        const std::size_t middle = sorted.size();
+        sorted.insert(sorted.end(), added.begin(), added.end());
+        std::inplace_merge(sorted.begin(), sorted.begin() + std::ptrdiff_t(middle), sorted.end());
+    }
+};
+
+KdTree::KdTree(const std::vector<BoundingBox>& boxes) : mailboxes_(std::make_unique<Mailboxes>()) {
+    shape_.items = boxes.size();
+    mailboxes_->items = boxes.size();
+    if (boxes.empty()) return;
+    Builder builder{*this, {}, std::vector<std::uint8_t>(boxes.size()), 0};
+    builder.boxes.reserve(boxes.size());
+    FloatBox all{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+    Events events;
+    for (int k = 0; k < 3; ++k) events[k].reserve(2 * boxes.size());
+    for (std::uint32_t i = 0; i < boxes.size(); ++i) {
+        FloatBox box;
+        for (int k = 0; k < 3; ++k) {
+            box.minimum[k] = roundedDown(boxes[i].minimum[k]);
+            box.maximum[k] = roundedUp(boxes[i].maximum[k]);
+            all.minimum[k] = std::min(all.minimum[k], box.minimum[k]);
+            all.maximum[k] = std::max(all.maximum[k], box.maximum[k]);
+        }
+        builder.boxes.push_back(box);
+        addEvents(box, i, events);
+    }
+    for (auto& list : events) std::sort(list.begin(), list.end());
+    // pbrt's depth limit: deep enough for any sensible scene, and a bound on the walk's stack.
+    builder.maxDepth = std::min(kMaxDepth, int(std::lround(8 + 1.3 * std::log2(double(boxes.size())))));
+    for (int k = 0; k < 3; ++k) {
+        bounds_.minimum[k] = all.minimum[k];
+        bounds_.maximum[k] = all.maximum[k];
+    }
+    builder.build(std::move(events), boxes.size(), all, 0);
+    shape_.nodes = nodes_.size();
+}
+
+KdTree::~KdTree() = default;
+
+KdTree::Mailbox& KdTree::startWalk(std::uint32_t& stamp) const {
+    Mailbox& mailbox = mailboxes_->perThread.local();
+    if (mailbox.stamps.size() != mailboxes_->items) mailbox.stamps.assign(mailboxes_->items, 0);
+    if (++mailbox.current == 0) {  // the stamps wrapped round: start afresh
+        std::fill(mailbox.stamps.begin(), mailbox.stamps.end(), 0);
+        mailbox.current = 1;
+    }
+    stamp = mailbox.current;
+    return mailbox;
+}
+
+bool KdTree::offered(Mailbox& mailbox, std::uint32_t item, std::uint32_t stamp) {
+    if (mailbox.stamps[item] == stamp) return false;
+    mailbox.stamps[item] = stamp;
+    return true;
+}
+
+bool KdTree::clipToBounds(const Ray& ray, double maxDistance, double& tMin, double& tMax) const {
+    tMin = 0.0;
+    tMax = maxDistance;
+    for (int axis = 0; axis < 3; ++axis) {
+        const double o = ray.origin[axis], d = ray.direction[axis];
+        if (d == 0.0) {
+            if (o < bounds_.minimum[axis] || o > bounds_.maximum[axis]) return false;
+            continue;
+        }
+        double t1 = (bounds_.minimum[axis] - o) / d, t2 = (bounds_.maximum[axis] - o) / d;
+        if (t1 > t2) std::swap(t1, t2);
+        tMin = std::max(tMin, t1);
+        tMax = std::min(tMax, t2);
+        if (tMin > tMax) return false;
+    }
+    return true;
+}
+
+}  // namespace povtrace

@@ -1,0 +1,90 @@
+#include "geometry/statistics.h"
+
+#include <algorithm>
+#include <mutex>
+#include <vector>
+
+namespace povtrace {
+
+namespace {
+
+// Every thread's counters, and what threads that have ended counted.
+struct Registry {
+    std::mutex mutex;
+    std::vector<Statistics*> live;
+    Statistics ended;
+};
+
+Registry& registry() {
+    static Registry* r = new Registry;  // outlives every thread's counters
+    return *r;
+}
+
+struct ThreadCounters {
+    Statistics statistics;
+    ThreadCounters() {
+        std::lock_guard lock(registry().mutex);
+        registry().live.push_back(&statistics);
+    }
+    ~ThreadCounters() {
+        Registry& r = registry();
+        std::lock_guard lock(r.mutex);
+        r.ended += statistics;
+        r.live.erase(std::find(r.live.begin(), r.live.end(), &statistics));
+    }
+};
+
+template <typename Array>
+void add(Array& to, const Array& from) {
+    for (std::size_t i = 0; i < to.size(); ++i) to[i] += from[i];
+}
+
+}  // namespace
+
+Statistics& Statistics::operator+=(const Statistics& other) {
+    add(shapeTests, other.shapeTests);
+    add(shapeHits, other.shapeHits);
+    add(extraTests, other.extraTests);
+    add(extraHits, other.extraHits);
+    add(rays, other.rays);
+    return *this;
+}
+
+Statistics& threadStatistics() {
+    thread_local ThreadCounters counters;
+    return counters.statistics;
+}
+
+Statistics collectStatistics() {
+    Registry& r = registry();
+    std::lock_guard lock(r.mutex);
+    Statistics sum = r.ended;
+    for (const Statistics* s : r.live) sum += *s;
+    return sum;
+}
+
+void resetStatistics() {
+    Registry& r = registry();
+    std::lock_guard lock(r.mutex);
+    r.ended = {};
+    for (Statistics* s : r.live) *s = {};
+}
+
+std::string_view shapeName(std::size_t index) {
+    // In the order of the Shape variant (scene/shape.h).
+    static constexpr std::string_view names[] = {
+        "Sphere", "Plane", "CSG", "Box", "Cylinder", "Cone", "Disc", "Torus", "Triangle", "Smooth Triangle",
+        "Polygon", "Prism", "Lathe", "Surface of Revolution", "Superellipsoid", "Blob", "Quadric", "Polynomial",
+        "Bicubic Patch", "Ovus", "Height Field", "Text", "Mesh", "Sphere Sweep", "Isosurface", "Parametric",
+        "Julia Fractal"};
+    static_assert(std::size(names) == Statistics::kShapes, "one name per shape");
+    return names[index];
+}
+
+std::string_view extraName(Extra what) {
+    static constexpr std::string_view names[] = {"Bounding Box", "Mesh Triangle", "Shadow Cache"};
+    static_assert(std::size(names) == std::size_t(Extra::Count), "one name per counter");
+    return names[std::size_t(what)];
+}
+
+}  // namespace povtrace

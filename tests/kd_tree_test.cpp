@@ -1,0 +1,172 @@
+// The kd-tree: on random scenes and rays its walk finds exactly the closest hit a loop over every
+// object finds (ties going to the earlier object), offers no item twice in one walk, and gives the
+// same answers from many threads at once.
+
+#include "geometry/bounds.h"
+#include "geometry/intersect.h"
+#include "geometry/kd_tree.h"
+
+#include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+
+namespace povtrace {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Closest {
+    std::int64_t item = -1;
+    double distance = kInfinity;
+    bool operator==(const Closest&) const = default;
+};
+
+// The nearest of `objects` along the ray, as a loop in order finds it: a later object must be
+// strictly nearer to win.
+Closest bruteForce(const std::vector<SceneObject>& objects, const Ray& ray) {
+    Closest best;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        const auto hit = nearestHit(objects[i], ray, 1e-6, best.distance);
+        if (hit) best = {std::int64_t(i), hit->distance};
+    }
+    return best;
+}
+
+// The same through the tree: an earlier object wins a tie whatever order the walk offers them in.
+Closest throughTree(const KdTree& tree, const std::vector<SceneObject>& objects, const Ray& ray, int* repeats = nullptr) {
+    Closest best;
+    double maxDistance = kInfinity;
+    std::set<std::uint32_t> seen;
+    tree.forEachCandidate(ray, maxDistance, [&](std::uint32_t item, double& limit) {
+        if (repeats && !seen.insert(item).second) ++*repeats;
+        const bool winsTies = best.item >= 0 && std::int64_t(item) < best.item;
+        const auto hit = nearestHit(objects[item], ray, 1e-6, winsTies ? std::nextafter(limit, kInfinity) : limit);
+        if (hit) {
+            best = {std::int64_t(item), hit->distance};
+            limit = hit->distance;
+        }
+        return true;
+    });
+    return best;
+}
+
+SceneObject sphere(glm::dvec3 center, double radius) {
+    SceneObject o;
+    o.shape = Sphere{center, radius};
+    return o;
+}
+
+SceneObject box(glm::dvec3 corner, glm::dvec3 size) {
+    SceneObject o;
+    o.shape = Box{corner, corner + size};
+    return o;
+}
+
+// Spheres and boxes of every size, some duplicated (exact ties), some flat (planar split events),
+// some overlapping many others.
+std::vector<SceneObject> randomScene(std::mt19937& random, int count) {
+    std::uniform_real_distribution<double> position(-10, 10), unit(0, 1);
+    std::vector<SceneObject> objects;
+    for (int i = 0; i < count; ++i) {
+        const double kind = unit(random);
+        const glm::dvec3 p(position(random), position(random), position(random));
+        if (kind < 0.05 && !objects.empty()) {
+            objects.push_back(objects[std::size_t(random() % objects.size())]);
+        } else if (kind < 0.5) {
+            objects.push_back(sphere(p, 0.05 + 0.5 * std::pow(unit(random), 3) * 10));
+        } else if (kind < 0.65) {
+            glm::dvec3 size(unit(random), unit(random), unit(random));
+            size[random() % 3] = 0.0;  // a flat box
+            objects.push_back(box(p, size));
+        } else {
+            objects.push_back(box(p, glm::dvec3(unit(random), unit(random), unit(random)) * 2.0));
+        }
+    }
+    return objects;
+}
+
+Ray randomRay(std::mt19937& random) {
+    std::uniform_real_distribution<double> position(-15, 15), direction(-1, 1), unit(0, 1);
+    Ray ray{{position(random), position(random), position(random)},
+            {direction(random), direction(random), direction(random)}};
+    // Axis-parallel rays and rays along split planes are the walk's special cases.
+    if (unit(random) < 0.2) ray.direction[random() % 3] = 0.0;
+    if (unit(random) < 0.1) ray.direction = glm::dvec3(0.0), ray.direction[random() % 3] = unit(random) < 0.5 ? -1 : 1;
+    if (unit(random) < 0.1) ray.origin = glm::round(ray.origin);
+    if (ray.direction == glm::dvec3(0.0)) ray.direction.x = 1;
+    return ray;
+}
+
+KdTree treeOver(const std::vector<SceneObject>& objects) {
+    std::vector<BoundingBox> boxes;
+    // POV-Ray's boxes are rounded to single precision; the tree needs boxes that hold the surface.
+    for (const SceneObject& o : objects) {
+        const BoundingBox b = bounds(o);
+        const glm::dvec3 margin = 1e-5 * (glm::abs(b.minimum) + glm::abs(b.maximum)) + 1e-9;
+        boxes.push_back({b.minimum - margin, b.maximum + margin});
+    }
+    return KdTree(boxes);
+}
+
+TEST(KdTree, FindsTheClosestHitOfABruteForceLoop) {
+    std::mt19937 random(12345);
+    int hits = 0;
+    for (int scene = 0; scene < 40; ++scene) {
+        const auto objects = randomScene(random, 1 + int(random() % 600));
+        const KdTree tree = treeOver(objects);
+        for (int r = 0; r < 500; ++r) {
+            const Ray ray = randomRay(random);
+            int repeats = 0;
+            const Closest expected = bruteForce(objects, ray);
+            const Closest found = throughTree(tree, objects, ray, &repeats);
+            ASSERT_EQ(found, expected) << "scene " << scene << " ray " << r;
+            ASSERT_EQ(repeats, 0) << "an item was offered twice in one walk";
+            hits += expected.item >= 0;
+        }
+    }
+    EXPECT_GT(hits, 5000);  // the rays do hit things: the comparison means something
+}
+
+TEST(KdTree, SplitsLargeScenesIntoSmallLeaves) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> position(-100, 100);
+    std::vector<SceneObject> objects;
+    for (int i = 0; i < 20000; ++i) objects.push_back(sphere({position(random), position(random), position(random)}, 0.5));
+    const KdTree tree = treeOver(objects);
+    const KdTree::Shape shape = tree.shape();
+    EXPECT_EQ(shape.items, objects.size());
+    EXPECT_GT(shape.leaves, 5000u);
+    EXPECT_LT(double(shape.references) / double(shape.items), 3.0);
+    EXPECT_LE(shape.depth, 64);
+}
+
+TEST(KdTree, GivesTheSameAnswersFromManyThreads) {
+    std::mt19937 random(99);
+    const auto objects = randomScene(random, 2000);
+    const KdTree tree = treeOver(objects);
+    std::vector<Ray> rays;
+    for (int i = 0; i < 20000; ++i) rays.push_back(randomRay(random));
+    std::vector<Closest> expected(rays.size()), found(rays.size());
+    for (std::size_t i = 0; i < rays.size(); ++i) expected[i] = bruteForce(objects, rays[i]);
+    tbb::parallel_for(std::size_t(0), rays.size(), [&](std::size_t i) { found[i] = throughTree(tree, objects, rays[i]); });
+    EXPECT_EQ(found, expected);
+}
+
+TEST(KdTree, EmptyAndSingleItemTrees) {
+    const KdTree empty(std::vector<BoundingBox>{});
+    double maxDistance = kInfinity;
+    int offered = 0;
+    empty.forEachCandidate(Ray{{0, 0, -5}, {0, 0, 1}}, maxDistance, [&](std::uint32_t, double&) { return ++offered, true; });
+    EXPECT_EQ(offered, 0);
+    const std::vector<SceneObject> one{sphere({0, 0, 0}, 1)};
+    const KdTree single = treeOver(one);
+    EXPECT_EQ(throughTree(single, one, Ray{{0, 0, -5}, {0, 0, 1}}), (Closest{0, 4.0}));
+    EXPECT_EQ(throughTree(single, one, Ray{{0, 3, -5}, {0, 0, 1}}), Closest{});
+}
+
+}  // namespace
+}  // namespace povtrace
