@@ -1585,7 +1585,7 @@ void Parser::parseMedia(Media& media) {
 void Parser::parseMaterial(Material& material) {
     take();
     expect(TokenKind::LeftBrace, "after 'material'");
-    auto link = [this](std::optional<Texture>& onto, Texture layer) {
+    auto link = [this](auto& onto, Texture layer) {
         if (onto) addLayer(*onto, std::move(layer), peek().location);
         else onto = std::move(layer);
     };

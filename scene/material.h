@@ -2,6 +2,7 @@
 // material { [texture ...] [interior_texture ...] [interior { }] }: an object's appearance, outside and in,
 // declared as one.
 
+#include "scene/boxed.h"
 #include "scene/interior.h"
 #include "scene/texture.h"
 
@@ -11,7 +12,7 @@ namespace povtrace {
 
 struct Material {
     std::optional<Texture> texture;
-    std::optional<Texture> interiorTexture;
+    Boxed<Texture> interiorTexture;
     std::optional<Interior> interior;
 };
 

@@ -2,6 +2,7 @@
 // Everything the parser learned from a scene file and the renderer needs to draw it.
 
 #include "scene/atmosphere.h"
+#include "scene/boxed.h"
 #include "scene/camera.h"
 #include "scene/color.h"
 #include "scene/interior.h"
@@ -31,7 +32,7 @@ struct SceneObject {
     Transform transform;  // object space to world space
     bool hasTexture = false;  // false: the object takes its parent's texture, or #default's
     // interior_texture: how the inside of the surface looks (needs the outside texture given too).
-    std::optional<Texture> interiorTexture;
+    Boxed<Texture> interiorTexture;
     // clipped_by: only the parts of the surface inside every one of these are kept. bounded_by: the
     // object lies within these (a hint that may cut it where it does not). Both are in the object's
     // own space, placed by its transformation like the shape.

@@ -4,6 +4,7 @@
 // texture map; tiles and material_map are patterned textures too. Several texture { } in a row are
 // layers, each drawn over the ones before.
 
+#include "scene/boxed.h"
 #include "scene/blend_map.h"
 #include "scene/finish.h"
 #include "scene/normal.h"
@@ -28,7 +29,7 @@ struct Texture {
     // Plain, or the pattern of a patterned texture.
     Pattern pattern = makePattern(PatternKind::Plain);
     Pigment pigment;
-    std::optional<Normal> normal;  // none: the surface's own normal
+    Boxed<Normal> normal;  // none: the surface's own normal
     Finish finish;
     TextureMap map;  // patterned textures
     // Layers drawn over this one, lowest first.

@@ -24,8 +24,8 @@ Each golden scene (tests/golden/<area>/<name>.pov) states what it must print, in
   too. Without an expect error line the scene must parse and the program must exit with status 0.
 
 How a run is made: from the scene's folder, with stdin from /dev/null and a 30 s limit,
-    povtrace +INAME -D +W8 +H8 -F
-    povray   +INAME -D +W8 +H8 -F +GD<file>
+    povtrace +INAME -D +W8 +H8 -F -GS
+    povray   +INAME -D +W8 +H8 -F -GS +GD<file>
 How the #debug text is told apart from the rest of stderr:
 * povtrace prints #debug text verbatim on stderr, mixed with its own messages, which are
     - lines that start with "povtrace:" (messages without a source position), and
@@ -57,7 +57,7 @@ import sys
 import tempfile
 
 TIMEOUT_S = 30
-SWITCHES = ["-D", "+W8", "+H8", "-F"]
+SWITCHES = ["-D", "+W8", "+H8", "-F", "-GS"]  # -GS: no render statistics among the #debug text
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 EXPECT_RE = re.compile(r"// expect:(?: (.*)|)$")
