@@ -64,7 +64,7 @@ void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, 
     if (!csg) {
         ScratchHits<LocalHit> found;
         shapeHits(object.shape, ray, lo, hi, *found);
-        for (const LocalHit& hit : *found) hits.push_back({hit.distance, hit.normal, &object});
+        for (const LocalHit& hit : *found) hits.push_back({hit.distance, hit.normal, &object, hit.element});
         return;
     }
     for (std::size_t i = 0; i < csg->children.size(); ++i) {
@@ -98,7 +98,7 @@ void allHits(const SceneObject& object, const Ray& ray, double minDistance, doub
         const double length = glm::length(normal);
         if (length > 0) normal /= length;
         if (object.inverse) normal = -normal;
-        hits.push_back({hit.distance, normal, hit.object});
+        hits.push_back({hit.distance, normal, hit.object, hit.element});
     }
 }
 
@@ -139,7 +139,7 @@ bool fullyIntersectable(const SceneObject& object) {
     return self && std::all_of(object.clippedBy.begin(), object.clippedBy.end(), fullyIntersectable);
 }
 
-bool renderable(const Shape& shape) { return hasSurface(shape) && !std::holds_alternative<Mesh>(shape); }
+bool renderable(const Shape& shape) { return hasSurface(shape); }
 
 bool renderable(const SceneObject& object) {
     const auto* csg = std::get_if<Csg>(&object.shape);

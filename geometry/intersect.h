@@ -15,6 +15,7 @@ struct SurfaceHit {
     // Out of the solid (into it for an inverted one), unit length, in the space the ray was given in.
     glm::dvec3 normal{0.0};
     const SceneObject* object = nullptr;  // the primitive hit (inside CSG: the child)
+    int element = -1;                     // the triangle of a mesh that was hit
 };
 
 // Every hit with distance in (minDistance, maxDistance), in no particular order. The ray is in the
@@ -33,8 +34,7 @@ bool inside(const SceneObject& object, const glm::dvec3& point);
 // module intersects.
 bool fullyIntersectable(const SceneObject& object);
 
-// The same for what the renderer draws: meshes are left out until they have a bounding hierarchy, since
-// testing every triangle for every ray would take hours on real scenes.
+// The same for what the renderer draws.
 bool renderable(const Shape& shape);
 bool renderable(const SceneObject& object);
 

@@ -201,6 +201,9 @@ struct KdTree::Builder {
             }
         }
         for (int k = 0; k < 3; ++k) {
+            // At most two events per item: room for all at once, so that nothing is reallocated.
+            lower[k].reserve(2 * lowerCount);
+            upper[k].reserve(2 * upperCount);
             for (const Event& e : events[k]) {
                 if (side[e.item()] == LeftOnly) lower[k].push_back(e);
                 else if (side[e.item()] == RightOnly) upper[k].push_back(e);
@@ -221,12 +224,18 @@ struct KdTree::Builder {
         return index;
     }
 
+    // Adds `added` (unsorted) to `sorted`, keeping it sorted; `sorted` has room reserved for both.
     static void mergeIn(std::vector<Event>& sorted, std::vector<Event>& added) {
         if (added.empty()) return;
         std::sort(added.begin(), added.end());
-        const std::size_t middle = sorted.size();
-        sorted.insert(sorted.end(), added.begin(), added.end());
-        std::inplace_merge(sorted.begin(), sorted.begin() + std::ptrdiff_t(middle), sorted.end());
+        // Merged from the back, in place: no buffer to allocate.
+        std::size_t from = sorted.size(), take = added.size();
+        sorted.resize(from + take, added[0]);
+        std::size_t to = sorted.size();
+        while (take > 0) {
+            if (from > 0 && added[take - 1] < sorted[from - 1]) sorted[--to] = sorted[--from];
+            else sorted[--to] = added[--take];
+        }
     }
 };
 

@@ -1,6 +1,7 @@
 #include "geometry/shape_hits.h"
 
 #include "geometry/roots.h"
+#include "geometry/kd_tree.h"
 #include "geometry/statistics.h"
 
 #include <glm/geometric.hpp>
@@ -239,21 +240,35 @@ void polygonHits(const Polygon& polygon, const Ray& ray, double lo, double hi, H
     if (inside) add(hits, t, normal, lo, hi);
 }
 
+void meshTriangleHit(const MeshData& data, std::uint32_t index, const Ray& ray, double lo, double hi, Hits& hits) {
+    const MeshTriangle& tri = data.triangles[index];
+    const glm::dvec3 &a = data.vertices[tri.vertices[0]], &b = data.vertices[tri.vertices[1]],
+                     &c = data.vertices[tri.vertices[2]];
+    double t, u, v;
+    const bool hit = triangleHit(a, b, c, ray, t, u, v) && t > lo && t < hi;
+    threadStatistics().countTest(Extra::MeshTriangle, hit);
+    if (!hit) return;
+    glm::dvec3 normal = triangleNormal(a, b, c);
+    if (tri.smooth()) {
+        const glm::dvec3 smooth = (1 - u - v) * data.normals[tri.normals[0]] + u * data.normals[tri.normals[1]] +
+                                  v * data.normals[tri.normals[2]];
+        if (glm::dot(smooth, smooth) > 0) normal = smooth;
+    }
+    hits.push_back({t, normal, int(index)});
+}
+
 void meshHits(const Mesh& mesh, const Ray& ray, double lo, double hi, Hits& hits) {
     const MeshData& data = *mesh.data;
-    for (const MeshTriangle& tri : data.triangles) {
-        const glm::dvec3 &a = data.vertices[tri.vertices[0]], &b = data.vertices[tri.vertices[1]],
-                         &c = data.vertices[tri.vertices[2]];
-        double t, u, v;
-        if (!triangleHit(a, b, c, ray, t, u, v)) continue;
-        glm::dvec3 normal = triangleNormal(a, b, c);
-        if (tri.smooth()) {
-            const glm::dvec3 smooth = (1 - u - v) * data.normals[tri.normals[0]] + u * data.normals[tri.normals[1]] +
-                                      v * data.normals[tri.normals[2]];
-            if (glm::dot(smooth, smooth) > 0) normal = smooth;
-        }
-        add(hits, t, normal, lo, hi);
+    if (!data.triangleTree) {
+        for (std::uint32_t i = 0; i < data.triangles.size(); ++i) meshTriangleHit(data, i, ray, lo, hi, hits);
+        return;
     }
+    // Every hit is wanted (CSG and inside tests count them), so the walk's limit stays at hi.
+    double limit = hi;
+    data.triangleTree->forEachCandidate(ray, limit, [&](std::uint32_t i, double&) {
+        meshTriangleHit(data, i, ray, lo, hi, hits);
+        return true;
+    });
 }
 
 bool meshInside(const Mesh& mesh, const glm::dvec3& p) {
@@ -290,6 +305,23 @@ void quadricHits(const Quadric& q, const Ray& ray, double lo, double hi, Hits& h
 
 }  // namespace
 
+std::shared_ptr<const KdTree> buildTriangleTree(const MeshData& mesh) {
+    // Below this many triangles testing them all is as quick as walking a tree.
+    constexpr std::size_t kFewTriangles = 8;
+    if (mesh.triangles.size() < kFewTriangles) return nullptr;
+    std::vector<BoundingBox> boxes;
+    boxes.reserve(mesh.triangles.size());
+    for (const MeshTriangle& tri : mesh.triangles) {
+        const glm::dvec3 &a = mesh.vertices[tri.vertices[0]], &b = mesh.vertices[tri.vertices[1]],
+                         &c = mesh.vertices[tri.vertices[2]];
+        const glm::dvec3 low = glm::min(a, glm::min(b, c)), high = glm::max(a, glm::max(b, c));
+        // A margin for the rounding of the hit test, which may find a hit a hair outside the corners.
+        const glm::dvec3 margin = 1e-9 * (glm::abs(low) + glm::abs(high)) + 1e-12;
+        boxes.push_back({low - margin, high + margin});
+    }
+    return std::make_shared<const KdTree>(boxes);
+}
+
 bool hasSurface(const Shape& shape) {
     return std::holds_alternative<Sphere>(shape) || std::holds_alternative<Plane>(shape) ||
            std::holds_alternative<Box>(shape) || std::holds_alternative<Cylinder>(shape) ||
@@ -301,50 +333,68 @@ bool hasSurface(const Shape& shape) {
 
 namespace {
 
-void hitsOf(const Shape& shape, const Ray& ray, double lo, double hi, std::vector<LocalHit>& hits) {
-    if (const auto* s = std::get_if<Sphere>(&shape)) return sphereHits(*s, ray, lo, hi, hits);
-    if (const auto* s = std::get_if<Plane>(&shape)) return planeHits(*s, ray, lo, hi, hits);
-    if (const auto* s = std::get_if<Box>(&shape)) return boxHits(*s, ray, lo, hi, hits);
-    if (const auto* s = std::get_if<Cylinder>(&shape))
-        return frustumHits(frustumOf(s->base, s->cap, s->radius, s->radius, s->open), ray, lo, hi, hits);
-    if (const auto* s = std::get_if<Cone>(&shape))
-        return frustumHits(frustumOf(s->base, s->cap, s->baseRadius, s->capRadius, s->open), ray, lo, hi, hits);
-    if (const auto* s = std::get_if<Disc>(&shape)) return discHits(*s, ray, lo, hi, hits);
-    if (const auto* s = std::get_if<Torus>(&shape)) return torusHits(*s, ray, lo, hi, hits);
-    if (const auto* s = std::get_if<Triangle>(&shape)) return triangleHits(*s, ray, lo, hi, hits);
-    if (const auto* s = std::get_if<SmoothTriangle>(&shape)) return smoothTriangleHits(*s, ray, lo, hi, hits);
-    if (const auto* s = std::get_if<Polygon>(&shape)) return polygonHits(*s, ray, lo, hi, hits);
-    if (const auto* s = std::get_if<Quadric>(&shape)) return quadricHits(*s, ray, lo, hi, hits);
-    if (const auto* s = std::get_if<Mesh>(&shape)) return meshHits(*s, ray, lo, hi, hits);
-}
+// One overload per shape with a surface; the others give no hits yet. std::visit makes this one
+// indexed jump rather than a chain of type tests.
+struct HitsOf {
+    const Ray& ray;
+    double lo, hi;
+    Hits& hits;
+    void operator()(const Sphere& s) const { sphereHits(s, ray, lo, hi, hits); }
+    void operator()(const Plane& s) const { planeHits(s, ray, lo, hi, hits); }
+    void operator()(const Box& s) const { boxHits(s, ray, lo, hi, hits); }
+    void operator()(const Cylinder& s) const {
+        frustumHits(frustumOf(s.base, s.cap, s.radius, s.radius, s.open), ray, lo, hi, hits);
+    }
+    void operator()(const Cone& s) const {
+        frustumHits(frustumOf(s.base, s.cap, s.baseRadius, s.capRadius, s.open), ray, lo, hi, hits);
+    }
+    void operator()(const Disc& s) const { discHits(s, ray, lo, hi, hits); }
+    void operator()(const Torus& s) const { torusHits(s, ray, lo, hi, hits); }
+    void operator()(const Triangle& s) const { triangleHits(s, ray, lo, hi, hits); }
+    void operator()(const SmoothTriangle& s) const { smoothTriangleHits(s, ray, lo, hi, hits); }
+    void operator()(const Polygon& s) const { polygonHits(s, ray, lo, hi, hits); }
+    void operator()(const Quadric& s) const { quadricHits(s, ray, lo, hi, hits); }
+    void operator()(const Mesh& s) const { meshHits(s, ray, lo, hi, hits); }
+    template <typename Other>
+    void operator()(const Other&) const {}
+};
 
 }  // namespace
 
 void shapeHits(const Shape& shape, const Ray& ray, double lo, double hi, std::vector<LocalHit>& hits) {
     const std::size_t before = hits.size();
-    hitsOf(shape, ray, lo, hi, hits);
+    std::visit(HitsOf{ray, lo, hi, hits}, shape);
     threadStatistics().countTest(shape, hits.size() > before);
 }
 
-bool shapeInside(const Shape& shape, const glm::dvec3& p) {
-    if (const auto* s = std::get_if<Sphere>(&shape)) {
-        const glm::dvec3 d = p - s->center;
-        return glm::dot(d, d) < s->radius * s->radius;
+namespace {
+
+struct InsideOf {
+    const glm::dvec3& p;
+    bool operator()(const Sphere& s) const {
+        const glm::dvec3 d = p - s.center;
+        return glm::dot(d, d) < s.radius * s.radius;
     }
     // POV-Ray counts the plane itself as inside, within its EPSILON.
-    if (const auto* s = std::get_if<Plane>(&shape)) return glm::dot(s->normal, p) - s->distance < kEpsilon;
-    if (const auto* s = std::get_if<Box>(&shape))
-        return glm::all(glm::greaterThanEqual(p, s->minimum)) && glm::all(glm::lessThanEqual(p, s->maximum));
-    if (const auto* s = std::get_if<Cylinder>(&shape))
-        return frustumInside(frustumOf(s->base, s->cap, s->radius, s->radius, s->open), p);
-    if (const auto* s = std::get_if<Cone>(&shape))
-        return frustumInside(frustumOf(s->base, s->cap, s->baseRadius, s->capRadius, s->open), p);
+    bool operator()(const Plane& s) const { return glm::dot(s.normal, p) - s.distance < kEpsilon; }
+    bool operator()(const Box& s) const {
+        return glm::all(glm::greaterThanEqual(p, s.minimum)) && glm::all(glm::lessThanEqual(p, s.maximum));
+    }
+    bool operator()(const Cylinder& s) const { return frustumInside(frustumOf(s.base, s.cap, s.radius, s.radius, s.open), p); }
+    bool operator()(const Cone& s) const {
+        return frustumInside(frustumOf(s.base, s.cap, s.baseRadius, s.capRadius, s.open), p);
+    }
     // A disc's inside is the half-space behind it, whatever its radius, as POV-Ray has it.
-    if (const auto* s = std::get_if<Disc>(&shape)) return glm::dot(p - s->center, s->normal) < 0;
-    if (const auto* s = std::get_if<Torus>(&shape)) return torusInside(*s, p);
-    if (const auto* s = std::get_if<Quadric>(&shape)) return quadricValue(*s, p) < 0;
-    if (const auto* s = std::get_if<Mesh>(&shape)) return meshInside(*s, p);
-    return false;
-}
+    bool operator()(const Disc& s) const { return glm::dot(p - s.center, s.normal) < 0; }
+    bool operator()(const Torus& s) const { return torusInside(s, p); }
+    bool operator()(const Quadric& s) const { return quadricValue(s, p) < 0; }
+    bool operator()(const Mesh& s) const { return meshInside(s, p); }
+    template <typename Other>
+    bool operator()(const Other&) const { return false; }
+};
+
+}  // namespace
+
+bool shapeInside(const Shape& shape, const glm::dvec3& p) { return std::visit(InsideOf{p}, shape); }
 
 }  // namespace povtrace

@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace povtrace {
@@ -14,7 +15,11 @@ namespace povtrace {
 struct LocalHit {
     double distance = 0.0;   // along the ray, in units of its direction
     glm::dvec3 normal{0.0};  // outward, in the shape's space, not necessarily unit length
+    int element = -1;        // which triangle of a mesh; -1 for other shapes
 };
+
+// The kd-tree over a mesh's triangles, for MeshData::triangleTree (null for a few triangles).
+std::shared_ptr<const KdTree> buildTriangleTree(const MeshData& mesh);
 
 // Whether the geometry module knows this primitive's surface (the others give no hits yet).
 bool hasSurface(const Shape& shape);

@@ -7,6 +7,7 @@
 
 #include "parser/parser.h"
 
+#include "geometry/shape_hits.h"
 #include "image/image_io.h"
 
 #include <glm/geometric.hpp>
@@ -715,6 +716,7 @@ Shape Parser::parseMesh() {
         parseMeshTriangle(*data, smooth);
     }
     if (data->triangles.empty()) throw SceneError(keyword.location, "No triangles in triangle mesh.");
+    data->triangleTree = buildTriangleTree(*data);
     Mesh mesh;
     mesh.data = std::move(data);
     if (accept(Keyword::InsideVector)) mesh.insideVector = parseVector();
@@ -756,7 +758,8 @@ void Parser::parseMeshTriangle(MeshData& data, bool smooth) {
     };
     if (peek().is(Keyword::Texture)) {
         addTexture(0);
-    } else if (accept(Keyword::TextureList)) {
+    } else if (peek().is(Keyword::TextureList)) {
+        notRendered(take().location, "a texture_list blended across a triangle (the first texture is drawn)");
         expect(TokenKind::LeftBrace, "after 'texture_list'");
         for (int i = 0; i < 3; ++i) addTexture(i);
         expect(TokenKind::RightBrace, "to close the texture_list");
@@ -848,11 +851,14 @@ Shape Parser::parseMesh2() {
             if (triangle.textures[corner] >= 0)
                 checkIndex(triangle.textures[corner], data->textures, where, "Texture index out of range in mesh2.");
         }
+        if (triangle.interpolatesTextures())
+            notRendered(where, "three textures blended across a mesh2 face (the first texture is drawn)");
         const auto& v = triangle.vertices;
         if (degenerateTriangle(data->vertices[v[0]], data->vertices[v[1]], data->vertices[v[2]])) continue;
         data->triangles.push_back(triangle);
     }
     if (data->triangles.empty()) throw SceneError(keyword.location, "No triangles in triangle mesh.");
+    data->triangleTree = buildTriangleTree(*data);
     mesh.data = std::move(data);
     return mesh;
 }

@@ -31,6 +31,12 @@ void Appearances::add(const SceneObject& object, const Transform& parentToWorld,
     inherited.noImage = inherited.noImage || object.noImage;
     inherited.noReflection = inherited.noReflection || object.noReflection;
     inherited.doubleIlluminate = inherited.doubleIlluminate || object.doubleIlluminate;
+    if (const auto* mesh = std::get_if<Mesh>(&object.shape)) {
+        // Written inside the mesh: they move with the mesh's own transformation.
+        const Transform toWorld = object.transform.then(parentToWorld);
+        inherited.meshTextures.clear();
+        for (const Texture& texture : mesh->data->textures) inherited.meshTextures.push_back(worldTexture(texture, toWorld));
+    }
     byPrimitive_[&object] = inherited;
     if (const auto* csg = std::get_if<Csg>(&object.shape)) {
         const Transform toWorld = object.transform.then(parentToWorld);

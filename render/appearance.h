@@ -7,6 +7,7 @@
 #include "scene/scene.h"
 
 #include <deque>
+#include <vector>
 #include <unordered_map>
 
 namespace povtrace {
@@ -15,6 +16,8 @@ struct Appearance {
     const Texture* texture = nullptr;          // in world space
     const Texture* interiorTexture = nullptr;  // for the inside of the surface, if given
     const Interior* interior = nullptr;        // never null: each top-level object has one
+    // A mesh's own textures (its texture_list), in world space, for triangles that name one.
+    std::vector<const Texture*> meshTextures;
     bool noShadow = false;
     bool noImage = false;
     bool noReflection = false;

@@ -147,6 +147,16 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
     lookup_.noiseGenerator = scene.globals.noiseGenerator.value_or(scene.languageVersion < 3.5 ? 1 : 2);
 }
 
+const Texture* Tracer::textureAt(const Hit& hit, bool fromInside) const {
+    const Appearance& appearance = appearances_.of(hit.primitive);
+    if (fromInside && appearance.interiorTexture) return appearance.interiorTexture;
+    if (hit.element >= 0 && !appearance.meshTextures.empty()) {
+        const int slot = std::get<Mesh>(hit.primitive->shape).data->triangles[std::size_t(hit.element)].textures[0];
+        if (slot >= 0) return appearance.meshTextures[std::size_t(slot)];
+    }
+    return appearance.texture;
+}
+
 void Tracer::describeIndex(std::size_t& objects, std::size_t& unbounded, KdTree::Shape& tree) const {
     objects = drawn_.size();
     unbounded = index_->unboundedCount();
@@ -222,7 +232,7 @@ struct Tracer::NearestHit {
         if (!mayHit(drawn.box, ray, limit)) return;
         if (auto found = povtrace::nearestHit(*drawn.object, ray, minDistance, limit)) {
             maxDistance = found->distance;
-            hit = {found->object, found->distance, found->normal};
+            hit = {found->object, found->distance, found->normal, found->element};
             item = index;
         }
     }
@@ -301,12 +311,11 @@ Tracer::Radiance Tracer::throughAtmosphere(const Ray& ray, double depth, const R
 }
 
 Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const {
-    const Appearance& appearance = appearances_.of(hit.primitive);
     const glm::dvec3 point = ray.at(hit.distance);
     glm::dvec3 rawNormal = hit.normal;
     const bool fromInside = glm::dot(rawNormal, ray.direction) > 0.0;
     if (fromInside) rawNormal = -rawNormal;
-    const Texture* texture = fromInside && appearance.interiorTexture ? appearance.interiorTexture : appearance.texture;
+    const Texture* texture = textureAt(hit, fromInside);
     // Each light's colour after the shadow test, shared by all layers and blended textures of the hit.
     std::vector<std::optional<glm::dvec3>> lightCache(scene_.lights.size());
     return textureColor(*texture, point, rawNormal, ray, hit, weight, state, lightCache);
@@ -529,17 +538,15 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     if (blockers.tracer != id_) blockers = {id_, std::vector<std::int64_t>(scene_.lights.size(), -1)};
     std::int64_t& blocker = blockers.byLight[std::size_t(&light - scene_.lights.data())];
     auto filterAt = [&](const Hit& hit) {
-        const Appearance& appearance = appearances_.of(hit.primitive);
         const bool fromInside = glm::dot(hit.normal, ray.direction) > 0.0;
-        const Texture* texture =
-            fromInside && appearance.interiorTexture ? appearance.interiorTexture : appearance.texture;
+        const Texture* texture = textureAt(hit, fromInside);
         return shadowFilter(*texture, ray.at(hit.distance), hit, interiors);
     };
     threadStatistics().countRay(RayKind::Shadow);
     if (blocker >= 0) {
         const auto found = povtrace::nearestHit(*drawn_[blocker].object, ray, kShadowTolerance, distance);
         const bool blocks = found && found->distance < distance - kShadowTolerance &&
-                            isBlack(filterAt({found->object, found->distance, found->normal}));
+                            isBlack(filterAt({found->object, found->distance, found->normal, found->element}));
         threadStatistics().countTest(Extra::ShadowCacheHit, blocks);
         if (blocks) return glm::dvec3(0.0);
     }

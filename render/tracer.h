@@ -72,7 +72,11 @@ private:
         const SceneObject* primitive = nullptr;
         double distance = 0.0;
         glm::dvec3 normal{0.0};  // as the geometry gives it: out of the solid
+        int element = -1;        // the triangle of a mesh
     };
+    // The texture drawn where the ray hit: the interior texture seen from inside, a mesh triangle's
+    // own texture, or the object's.
+    const Texture* textureAt(const Hit& hit, bool fromInside) const;
 
     // `kind` says what made the ray, for the statistics; a transmitted ray (carrying on through a
     // surface that does not bend it) does not count as a new trace level.

@@ -15,6 +15,8 @@
 
 namespace povtrace {
 
+class KdTree;  // geometry/kd_tree.h
+
 struct MeshTriangle {
     std::array<int, 3> vertices{};
     std::array<int, 3> normals{-1, -1, -1};  // -1: flat, the triangle's own normal
@@ -32,6 +34,9 @@ struct MeshData {
     std::vector<glm::dvec2> uvs;
     std::vector<Texture> textures;
     std::vector<MeshTriangle> triangles;
+    // The triangles' kd-tree, built by the geometry module once the mesh is read (none for a mesh of
+    // a few triangles, which are simply all tested). Copies of a declared mesh share it.
+    std::shared_ptr<const KdTree> triangleTree;
 };
 
 struct Mesh {
