@@ -263,10 +263,10 @@ TEST(Bounds, FollowPovRay) {
 namespace povtrace {
 namespace {
 
-TEST(Renderable, PrimitivesAndCsgButNotMeshesYet) {
+TEST(Renderable, PrimitivesMeshesAndCsgOfThem) {
     EXPECT_TRUE(renderable(object(Box{})));
     EXPECT_TRUE(renderable(csg(CsgKind::Difference, {object(Box{}), object(Sphere{})})));
-    EXPECT_FALSE(renderable(object(Mesh{})));
+    EXPECT_TRUE(renderable(object(Mesh{})));
     EXPECT_FALSE(renderable(csg(CsgKind::Union, {object(Box{}), object(Superellipsoid{})})));
     EXPECT_TRUE(fullyIntersectable(object(Mesh{})));
 }

@@ -5,6 +5,7 @@
 #include "geometry/bounds.h"
 #include "geometry/intersect.h"
 #include "geometry/kd_tree.h"
+#include "geometry/shape_hits.h"
 
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
@@ -154,6 +155,56 @@ TEST(KdTree, GivesTheSameAnswersFromManyThreads) {
     for (std::size_t i = 0; i < rays.size(); ++i) expected[i] = bruteForce(objects, rays[i]);
     tbb::parallel_for(std::size_t(0), rays.size(), [&](std::size_t i) { found[i] = throughTree(tree, objects, rays[i]); });
     EXPECT_EQ(found, expected);
+}
+
+// A mesh's triangles through its tree give the same hits as testing every triangle.
+TEST(KdTree, MeshHitsThroughTheTreeAreEveryTrianglesHits) {
+    std::mt19937 random(2024);
+    std::uniform_real_distribution<double> position(-5, 5), offset(-0.6, 0.6);
+    auto data = std::make_shared<MeshData>();
+    for (int i = 0; i < 3000; ++i) {
+        const glm::dvec3 corner(position(random), position(random), position(random));
+        const int first = int(data->vertices.size());
+        data->vertices.push_back(corner);
+        data->vertices.push_back(corner + glm::dvec3(offset(random), offset(random), offset(random)));
+        // Some triangles lie flat in an axis plane: planar split events.
+        glm::dvec3 third = corner + glm::dvec3(offset(random), offset(random), offset(random));
+        if (i % 7 == 0) third.y = corner.y, data->vertices[std::size_t(first) + 1].y = corner.y;
+        data->vertices.push_back(third);
+        MeshTriangle triangle;
+        triangle.vertices = {first, first + 1, first + 2};
+        data->triangles.push_back(triangle);
+    }
+    auto plain = std::make_shared<MeshData>(*data);
+    data->triangleTree = buildTriangleTree(*data);
+    ASSERT_NE(data->triangleTree, nullptr);
+    SceneObject withTree, withoutTree;
+    Mesh mesh;
+    mesh.data = data;
+    withTree.shape = mesh;
+    mesh.data = plain;
+    withoutTree.shape = mesh;
+    auto hits = [](const SceneObject& mesh, const Ray& ray) {
+        std::vector<SurfaceHit> found;
+        allHits(mesh, ray, 1e-6, kInfinity, found);
+        std::vector<std::pair<double, int>> result;
+        for (const SurfaceHit& hit : found) result.emplace_back(hit.distance, hit.element);
+        std::sort(result.begin(), result.end());
+        return result;
+    };
+    int crossings = 0;
+    for (int r = 0; r < 3000; ++r) {
+        const Ray ray = randomRay(random);
+        const auto expected = hits(withoutTree, ray);
+        ASSERT_EQ(hits(withTree, ray), expected) << "ray " << r;
+        crossings += int(expected.size());
+        const auto nearest = nearestHit(withTree, ray, 1e-6, kInfinity);
+        ASSERT_EQ(nearest.has_value(), !expected.empty());
+        if (nearest) {
+            EXPECT_EQ(nearest->distance, expected.front().first);
+        }
+    }
+    EXPECT_GT(crossings, 300);  // the rays do cross triangles
 }
 
 TEST(KdTree, EmptyAndSingleItemTrees) {
