@@ -41,14 +41,15 @@ private:
     std::vector<Hit>& list_;
 };
 
-// Whether the point on child `skip`'s surface lies where the CSG keeps surface: inside every other
-// child for an intersection, outside every other child for a merge. For a difference the children
-// after the first count inverted.
-bool csgKeeps(const Csg& csg, std::size_t skip, const glm::dvec3& p) {
+// Whether the point on child `skip`'s surface lies where a CSG of this kind keeps surface: anywhere
+// for a union, inside every other child for an intersection, outside every other child for a merge.
+// For a difference the children after the first count inverted.
+bool csgKeeps(const Csg& csg, CsgKind kind, std::size_t skip, const glm::dvec3& p) {
+    if (kind == CsgKind::Union) return true;
     for (std::size_t j = 0; j < csg.children.size(); ++j) {
         if (j == skip) continue;
         const bool in = inside(csg.children[j], p);
-        switch (csg.kind) {
+        switch (kind) {
         case CsgKind::Union: return true;
         case CsgKind::Merge: if (in) return false; break;
         case CsgKind::Intersection: if (!in) return false; break;
@@ -58,8 +59,15 @@ bool csgKeeps(const Csg& csg, std::size_t skip, const glm::dvec3& p) {
     return true;
 }
 
-// The hits in the object's own space, normals there too.
-void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, std::vector<SurfaceHit>& hits) {
+void hitsOf(const SceneObject& object, const Ray& ray, double lo, double hi, bool inverted, std::vector<SurfaceHit>& hits);
+
+// The hits in the object's own space, normals there too. `inverted`: the object lies inside an odd or
+// even number of inversions, at least one (subtracted by a difference, or given `inverse`). POV-Ray
+// turns an inverted union into the intersection of its inverted children (De Morgan), which keeps a
+// child's surface only outside the other children: an inverted union loses its inner surfaces, as a
+// merge does, and stays that way however often it is inverted again.
+void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, bool inverted,
+               std::vector<SurfaceHit>& hits) {
     const auto* csg = std::get_if<Csg>(&object.shape);
     if (!csg) {
         ScratchHits<LocalHit> found;
@@ -67,25 +75,42 @@ void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, 
         for (const LocalHit& hit : *found) hits.push_back({hit.distance, hit.normal, &object, hit.element});
         return;
     }
+    const CsgKind kind = csg->kind == CsgKind::Union && inverted ? CsgKind::Merge : csg->kind;
     for (std::size_t i = 0; i < csg->children.size(); ++i) {
+        const bool subtracted = csg->kind == CsgKind::Difference && i > 0;
         ScratchHits<SurfaceHit> childHits;
-        allHits(csg->children[i], ray, lo, hi, *childHits);
+        hitsOf(csg->children[i], ray, lo, hi, inverted || subtracted, *childHits);
         for (SurfaceHit& hit : *childHits) {
-            if (!csgKeeps(*csg, i, ray.at(hit.distance))) continue;
+            if (!csgKeeps(*csg, kind, i, ray.at(hit.distance))) continue;
             // The subtracted children's surfaces face into them.
-            if (csg->kind == CsgKind::Difference && i > 0) hit.normal = -hit.normal;
+            if (subtracted) hit.normal = -hit.normal;
             hits.push_back(hit);
         }
     }
 }
 
+// POV-Ray's Ray_In_Bound: a ray that neither meets one of the object's bounded_by objects (anywhere
+// along it, beyond POV-Ray's MIN_ISECT_DEPTH) nor starts inside it passes the object by, even where the
+// object reaches out of its bound.
+bool passesBounds(const SceneObject& object, const Ray& local) {
+    constexpr double kMinHitDepth = 1e-4;
+    for (const SceneObject& bound : object.boundedBy) {
+        if (!fullyIntersectable(bound)) continue;  // a bound the geometry cannot test yet bounds nothing
+        if (!nearestHit(bound, local, kMinHitDepth, INFINITY) && !inside(bound, local.origin)) return false;
+    }
+    return true;
+}
+
 }  // namespace
 
-void allHits(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance,
-             std::vector<SurfaceHit>& hits) {
+namespace {
+
+void hitsOf(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance, bool inverted,
+            std::vector<SurfaceHit>& hits) {
     const Ray local{object.transform.inversePoint(ray.origin), object.transform.inverseDirection(ray.direction)};
+    if (!object.boundedBy.empty() && !passesBounds(object, local)) return;
     ScratchHits<SurfaceHit> found;
-    localHits(object, local, minDistance, maxDistance, *found);
+    localHits(object, local, minDistance, maxDistance, inverted || object.inverse, *found);
     for (SurfaceHit& hit : *found) {
         if (!object.clippedBy.empty()) {
             const glm::dvec3 p = local.at(hit.distance);
@@ -100,6 +125,13 @@ void allHits(const SceneObject& object, const Ray& ray, double minDistance, doub
         if (object.inverse) normal = -normal;
         hits.push_back({hit.distance, normal, hit.object, hit.element});
     }
+}
+
+}  // namespace
+
+void allHits(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance,
+             std::vector<SurfaceHit>& hits) {
+    hitsOf(object, ray, minDistance, maxDistance, false, hits);
 }
 
 std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance) {

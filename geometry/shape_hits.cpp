@@ -307,7 +307,7 @@ void quadricHits(const Quadric& q, const Ray& ray, double lo, double hi, Hits& h
 
 std::shared_ptr<const KdTree> buildTriangleTree(const MeshData& mesh) {
     // Below this many triangles testing them all is as quick as walking a tree.
-    constexpr std::size_t kFewTriangles = 8;
+    constexpr std::size_t kFewTriangles = 64;
     if (mesh.triangles.size() < kFewTriangles) return nullptr;
     std::vector<BoundingBox> boxes;
     boxes.reserve(mesh.triangles.size());

@@ -234,10 +234,11 @@ void Parser::placeInScene(SceneObject object) {
     // A union is drawn as its children, each moved by the union's transformation and, where it has
     // none of its own, wearing the union's texture. Other CSG stays whole: it needs the children's
     // insides; so does a union that is clipped, inverted or has an interior texture, which would look
-    // different split up, and a light group, whose lights are its own. (bounded_by only helps find the
-    // object: splitting drops it unseen.)
+    // different split up, and a light group, whose lights are its own; so does a bounded one, since a
+    // ray that misses the bound misses all of it.
     auto* csg = std::get_if<Csg>(&object.shape);
-    const bool keepWhole = !object.clippedBy.empty() || object.inverse || object.interiorTexture.has_value();
+    const bool keepWhole = !object.clippedBy.empty() || !object.boundedBy.empty() || object.inverse ||
+                           object.interiorTexture.has_value();
     if (!csg || csg->kind != CsgKind::Union || csg->lightGroup || keepWhole) {
         scene_.objects.push_back(std::move(object));
         return;

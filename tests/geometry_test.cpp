@@ -227,6 +227,27 @@ TEST(Csg, UnionMergeIntersectionDifference) {
     EXPECT_FALSE(inside(cut, {0, 0, 0.5}));
 }
 
+// POV-Ray inverts a subtracted union into the intersection of its inverted children: the union's
+// inner surfaces (where its children overlap) are gone, as in a merge. Not subtracted, they stay.
+TEST(Csg, ASubtractedUnionLosesItsInnerSurfaces) {
+    const SceneObject overlapping = csg(CsgKind::Union, {object(Sphere{{0, 0, -0.5}, 1}), object(Sphere{{0, 0, 0.5}, 1})});
+    const Ray along{{0, 0, -5}, {0, 0, 1}};
+    // The union alone: both spheres' four crossings.
+    EXPECT_EQ(distances(overlapping, along), (std::vector<double>{3.5, 4.5, 5.5, 6.5}));
+    // Cut out of a box: only where the ray leaves the box's solid part for the hole and back.
+    const SceneObject pierced = csg(CsgKind::Difference, {object(Box{{-2, -2, -2}, {2, 2, 2}}), overlapping});
+    EXPECT_EQ(distances(pierced, along), (std::vector<double>{3.0, 3.5, 6.5, 7.0}));
+    // Inverted with `inverse`, the same.
+    SceneObject inverted = overlapping;
+    inverted.inverse = true;
+    EXPECT_EQ(distances(inverted, along), (std::vector<double>{3.5, 6.5}));
+    // Inverted twice (subtracted from a subtracted difference) it stays a merge.
+    const SceneObject twice = csg(CsgKind::Difference,
+                                  {object(Box{{-3, -3, -3}, {3, 3, 3}}),
+                                   csg(CsgKind::Difference, {object(Box{{-2, -2, -2}, {2, 2, 2}}), overlapping})});
+    EXPECT_EQ(distances(twice, along), (std::vector<double>{2.0, 3.0, 3.5, 6.5, 7.0, 8.0}));
+}
+
 TEST(Csg, InverseAndClipping) {
     SceneObject s = object(Sphere{{0, 0, 0}, 1});
     s.inverse = true;
