@@ -11,6 +11,7 @@
 #include "scene/texture.h"
 #include "scene/transform.h"
 
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -63,7 +64,9 @@ struct GlobalSettings {
 struct Scene {
     Camera camera;
     std::vector<LightSource> lights;
-    std::vector<SceneObject> objects;
+    // A deque: objects never move once placed, so a scene of many objects does not copy them all
+    // each time the list grows.
+    std::deque<SceneObject> objects;
     Color background{glm::dvec3(0.0), 0.0, 1.0};  // POV-Ray's: black and fully transparent
     std::vector<Media> atmosphere;  // media { } outside any object
     std::vector<Fog> fogs;          // in the order written
