@@ -12,6 +12,8 @@ namespace povtrace {
 
 namespace {
 
+constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
+
 // The projection a camera-type keyword names, or nullopt.
 std::optional<Projection> projectionOf(Keyword keyword) {
     switch (keyword) {
@@ -38,21 +40,26 @@ void Parser::parseCamera() {
     take();
     expect(TokenKind::LeftBrace, "after 'camera'");
     Camera& camera = scene_.camera;
+    // A declared camera is taken as it is: POV-Ray 3.7 lets only transformations follow its name.
+    bool copied = false;
     if (peek().is(TokenKind::Identifier)) {
         const Token name = take();
         const Camera* base = declared<Camera>(symbols_.lookup(name.text));
         if (!base) throw SceneError(name.location, "'" + name.text + "' is not a camera");
         camera = *base;
+        copied = true;
     }
     // POV-Ray 3.5 and later apply camera items in a fixed order, whatever order the scene writes them in:
     // right, direction, angle, up, sky, location, then look_at.
     std::optional<double> angle;
     std::optional<glm::dvec3> lookAt;
+    bool hadUp = false, hadRight = false;
     Transform transform;
     for (;;) {
         if (parseTransformItem(transform)) continue;
         const Token token = take();
         if (token.is(TokenKind::RightBrace)) break;
+        if (copied) unexpected(token, "a transformation or '}' after a declared camera");
         const Keyword item = token.kind == TokenKind::Keyword ? token.keyword : Keyword::None;
         if (const auto projection = projectionOf(item)) {
             camera.projection = *projection;
@@ -84,8 +91,8 @@ void Parser::parseCamera() {
         case Keyword::Normal: camera.hasNormal = true; skipBlock(token); break;
         case Keyword::Location: camera.location = parseVector(); break;
         case Keyword::LookAt: lookAt = parseVector(); break;
-        case Keyword::Right: camera.right = parseVector(); break;
-        case Keyword::Up: camera.up = parseVector(); break;
+        case Keyword::Right: camera.right = parseVector(); hadRight = true; break;
+        case Keyword::Up: camera.up = parseVector(); hadUp = true; break;
         case Keyword::Direction: camera.direction = parseVector(); break;
         case Keyword::Sky: camera.sky = parseVector(); break;
         case Keyword::Angle: {
@@ -128,6 +135,18 @@ void Parser::parseCamera() {
         camera.direction *= directionLength;
         camera.right *= handedness > 0 ? rightLength : -rightLength;
         camera.up *= upLength;
+        camera.lookAt = *lookAt;
+    }
+    // An orthographic camera is sized to show what the perspective one would at the look_at point:
+    // its right and up grow by the distance to look_at over the direction's length, unless it sets
+    // up or right itself and no angle (POV-Ray's Parse_Camera).
+    if (!copied && camera.projection == Projection::Orthographic && ((!hadUp && !hadRight) || angle)) {
+        const double k1 = glm::length(camera.lookAt - camera.location);
+        const double k2 = glm::length(camera.direction);
+        if (k1 > kEpsilon && k2 > kEpsilon) {
+            camera.right *= k1 / k2;
+            camera.up *= k1 / k2;
+        }
     }
     // Transformations move the finished camera, whatever their place among the items.
     camera.location = transform.point(camera.location);

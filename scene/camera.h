@@ -50,6 +50,7 @@ struct Camera {
     glm::dvec3 up{0, 1, 0};
     glm::dvec3 right{1.33, 0, 0};  // POV-Ray's default, not 4/3
     glm::dvec3 sky{0, 1, 0};
+    glm::dvec3 lookAt{0, 0, 1};  // the last look_at given (an orthographic camera's size depends on it)
     // angle as written (degrees); the projections beyond perspective read it at render time.
     double angle = 0.0;          // 0: not given
     double verticalAngle = 0.0;  // spherical: 0 means half the horizontal angle
