@@ -1,6 +1,9 @@
 #include "geometry/kd_tree.h"
 
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +13,13 @@ namespace povtrace {
 
 namespace {
 
-// The surface-area heuristic's costs: stepping through a node, and testing one item. Items here are
-// whole objects or triangles, several times dearer than a step.
-constexpr double kTraversalCost = 1.0;
-constexpr double kIntersectionCost = 2.0;
+// The surface-area heuristic's costs: stepping through a node, and testing one item. A test is
+// dearer than a step, but the heuristic, which supposes every ray crosses the whole node, overrates
+// what splitting saves a walk that stops at the first hit: measured on the bench's scenes, a step
+// costed at twice a test gives trees a sixth the size of those at half (a mesh of 10^6 triangles:
+// 2.3 million nodes instead of 14, built in 3 s instead of 8), and trace times no slower.
+constexpr double kTraversalCost = 2.0;
+constexpr double kIntersectionCost = 1.0;
 // A split that leaves one side empty cuts off empty space; it is favoured by this factor.
 constexpr double kEmptyBonus = 0.8;
 
@@ -113,14 +119,43 @@ struct KdTree::Mailboxes {
     tbb::enumerable_thread_specific<Mailbox> perThread;
 };
 
-// The recursive build over per-node event lists; `side_` is scratch space, one entry per item.
+// A part of the tree built on its own: node and item indices count from its own beginning, so
+// that subtrees built side by side can be spliced one after the other.
+struct KdTree::Subtree {
+    std::vector<Node> nodes;
+    std::vector<std::uint32_t> items;
+    Shape shape;
+
+    // Appends `part`, moving its indices past what is here already.
+    void append(const Subtree& part) {
+        const auto nodeBase = std::uint32_t(nodes.size()), itemBase = std::uint32_t(items.size());
+        nodes.reserve(nodes.size() + part.nodes.size());
+        for (Node node : part.nodes) {
+            node.other += node.isLeaf() ? itemBase : nodeBase;
+            nodes.push_back(node);
+        }
+        items.insert(items.end(), part.items.begin(), part.items.end());
+        shape.leaves += part.shape.leaves;
+        shape.emptyLeaves += part.shape.emptyLeaves;
+        shape.references += part.shape.references;
+        shape.depth = std::max(shape.depth, part.shape.depth);
+    }
+};
+
+// The recursive build over per-node event lists. The two halves of a large node are built at once
+// on different threads; the result does not depend on how many there are.
 struct KdTree::Builder {
     enum Side : std::uint8_t { Both, LeftOnly, RightOnly };
 
-    KdTree& tree;
+    // Below this many items a node's halves are built one after the other: splicing would cost more
+    // than the parallelism gains.
+    static constexpr std::size_t kParallelItems = 4096;
+
     std::vector<FloatBox> boxes;
-    std::vector<std::uint8_t> side;
     int maxDepth = 0;
+    // Scratch space, one entry per item, for each thread: which side of the split an item lies on.
+    // A thread uses it only between choosing a split and partitioning, never while it waits.
+    tbb::enumerable_thread_specific<std::vector<std::uint8_t>> sides;
 
     Split bestSplit(const Events& events, std::size_t count, const FloatBox& voxel) const {
         Split best;
@@ -143,30 +178,65 @@ struct KdTree::Builder {
         return best;
     }
 
-    std::uint32_t makeLeaf(const Events& events) {
-        const std::uint32_t index = std::uint32_t(tree.nodes_.size());
+    static void makeLeaf(const Events& events, Subtree& out) {
         Node leaf;
-        leaf.other = std::uint32_t(tree.items_.size());
+        leaf.other = std::uint32_t(out.items.size());
         // Each item once: its first event on the x axis is a start or a flat one.
         for (const Event& e : events[0])
-            if (e.type() != EventType::End) tree.items_.push_back(e.item());
-        std::sort(tree.items_.begin() + leaf.other, tree.items_.end());
-        const std::uint32_t count = std::uint32_t(tree.items_.size()) - leaf.other;
+            if (e.type() != EventType::End) out.items.push_back(e.item());
+        std::sort(out.items.begin() + leaf.other, out.items.end());
+        const std::uint32_t count = std::uint32_t(out.items.size()) - leaf.other;
         leaf.axisOrCount = 3 + 4 * count;
-        tree.nodes_.push_back(leaf);
-        ++tree.shape_.leaves;
-        if (count == 0) ++tree.shape_.emptyLeaves;
-        tree.shape_.references += count;
-        return index;
+        out.nodes.push_back(leaf);
+        ++out.shape.leaves;
+        if (count == 0) ++out.shape.emptyLeaves;
+        out.shape.references += count;
     }
 
-    std::uint32_t build(Events events, std::size_t count, const FloatBox& voxel, int depth) {
-        tree.shape_.depth = std::max(tree.shape_.depth, depth);
+    // Builds the node over `events` (its `count` items, clipped to `voxel`) at the end of `out`.
+    void build(Events events, std::size_t count, const FloatBox& voxel, int depth, Subtree& out) {
+        out.shape.depth = std::max(out.shape.depth, depth);
         const Split split = count <= 1 || depth >= maxDepth ? Split{} : bestSplit(events, count, voxel);
-        if (split.axis < 0 || split.cost >= kIntersectionCost * double(count)) return makeLeaf(events);
+        if (split.axis < 0 || split.cost >= kIntersectionCost * double(count)) return makeLeaf(events, out);
 
-        // Which side each item lies on, from its events along the split axis.
         const int axis = split.axis;
+        FloatBox lowerVoxel = voxel, upperVoxel = voxel;
+        lowerVoxel.maximum[axis] = split.position;
+        upperVoxel.minimum[axis] = split.position;
+        Events lower, upper;
+        std::size_t lowerCount = 0, upperCount = 0;
+        partition(events, split, lowerVoxel, upperVoxel, lower, lowerCount, upper, upperCount);
+
+        const std::size_t index = out.nodes.size();
+        out.nodes.emplace_back();
+        std::uint32_t second;
+        if (lowerCount + upperCount >= kParallelItems) {
+            // The lower half goes straight on at the end of `out`; the upper half into its own.
+            Subtree upperTree;
+            tbb::parallel_invoke([&] { build(std::move(lower), lowerCount, lowerVoxel, depth + 1, out); },
+                                 [&] { build(std::move(upper), upperCount, upperVoxel, depth + 1, upperTree); });
+            second = std::uint32_t(out.nodes.size());
+            out.append(upperTree);
+        } else {
+            build(std::move(lower), lowerCount, lowerVoxel, depth + 1, out);
+            second = std::uint32_t(out.nodes.size());
+            build(std::move(upper), upperCount, upperVoxel, depth + 1, out);
+        }
+        Node& node = out.nodes[index];
+        node.split = split.position;
+        node.axisOrCount = std::uint32_t(axis);
+        node.other = second;
+    }
+
+    // Splits a node's events (freed on the way) into its children's. Items on one side keep their
+    // events, still sorted; items on both are clipped to each child, and their new events (few:
+    // only the plane cuts them) are sorted and merged in.
+    void partition(Events& events, const Split& split, const FloatBox& lowerVoxel, const FloatBox& upperVoxel,
+                   Events& lower, std::size_t& lowerCount, Events& upper, std::size_t& upperCount) {
+        std::vector<std::uint8_t>& side = sides.local();
+        if (side.size() != boxes.size()) side.resize(boxes.size());
+        const int axis = split.axis;
+        // Which side each item lies on, from its events along the split axis.
         for (const Event& e : events[axis]) side[e.item()] = Both;
         for (const Event& e : events[axis]) {
             switch (e.type()) {
@@ -180,14 +250,7 @@ struct KdTree::Builder {
                 break;
             }
         }
-        FloatBox lowerVoxel = voxel, upperVoxel = voxel;
-        lowerVoxel.maximum[axis] = split.position;
-        upperVoxel.minimum[axis] = split.position;
-
-        // Items on one side keep their events, still sorted; items on both are clipped to each
-        // child, and their new events (few: only the plane cuts them) are sorted and merged in.
-        Events lower, upper, lowerClipped, upperClipped;
-        std::size_t lowerCount = 0, upperCount = 0;
+        Events lowerClipped, upperClipped;
         for (const Event& e : events[axis]) {
             if (e.type() == EventType::End) continue;
             switch (side[e.item()]) {
@@ -212,16 +275,6 @@ struct KdTree::Builder {
             mergeIn(lower[k], lowerClipped[k]);
             mergeIn(upper[k], upperClipped[k]);
         }
-
-        const std::uint32_t index = std::uint32_t(tree.nodes_.size());
-        tree.nodes_.emplace_back();
-        build(std::move(lower), lowerCount, lowerVoxel, depth + 1);
-        const std::uint32_t second = build(std::move(upper), upperCount, upperVoxel, depth + 1);
-        Node& node = tree.nodes_[index];
-        node.split = split.position;
-        node.axisOrCount = std::uint32_t(axis);
-        node.other = second;
-        return index;
     }
 
     // Adds `added` (unsorted) to `sorted`, keeping it sorted; `sorted` has room reserved for both.
@@ -243,30 +296,38 @@ KdTree::KdTree(const std::vector<BoundingBox>& boxes) : mailboxes_(std::make_uni
     shape_.items = boxes.size();
     mailboxes_->items = boxes.size();
     if (boxes.empty()) return;
-    Builder builder{*this, {}, std::vector<std::uint8_t>(boxes.size()), 0};
-    builder.boxes.reserve(boxes.size());
-    FloatBox all{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+    Builder builder;
+    builder.boxes.resize(boxes.size());
     Events events;
     for (int k = 0; k < 3; ++k) events[k].reserve(2 * boxes.size());
     for (std::uint32_t i = 0; i < boxes.size(); ++i) {
-        FloatBox box;
+        FloatBox& box = builder.boxes[i];
         for (int k = 0; k < 3; ++k) {
             box.minimum[k] = roundedDown(boxes[i].minimum[k]);
             box.maximum[k] = roundedUp(boxes[i].maximum[k]);
+        }
+        addEvents(box, i, events);
+    }
+    FloatBox all{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+    for (const FloatBox& box : builder.boxes)
+        for (int k = 0; k < 3; ++k) {
             all.minimum[k] = std::min(all.minimum[k], box.minimum[k]);
             all.maximum[k] = std::max(all.maximum[k], box.maximum[k]);
         }
-        builder.boxes.push_back(box);
-        addEvents(box, i, events);
-    }
-    for (auto& list : events) std::sort(list.begin(), list.end());
+    tbb::parallel_for(0, 3, [&](int k) { tbb::parallel_sort(events[k].begin(), events[k].end()); });
     // pbrt's depth limit: deep enough for any sensible scene, and a bound on the walk's stack.
     builder.maxDepth = std::min(kMaxDepth, int(std::lround(8 + 1.3 * std::log2(double(boxes.size())))));
     for (int k = 0; k < 3; ++k) {
         bounds_.minimum[k] = all.minimum[k];
         bounds_.maximum[k] = all.maximum[k];
     }
-    builder.build(std::move(events), boxes.size(), all, 0);
+    Subtree tree;
+    builder.build(std::move(events), boxes.size(), all, 0, tree);
+    nodes_ = std::move(tree.nodes);
+    items_ = std::move(tree.items);
+    const std::size_t items = shape_.items;
+    shape_ = tree.shape;
+    shape_.items = items;
     shape_.nodes = nodes_.size();
 }
 

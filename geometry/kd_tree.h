@@ -50,6 +50,7 @@ private:
     };
     struct Mailbox;  // which items this thread's current walk has offered already
     struct Mailboxes;
+    struct Subtree;
     struct Builder;
 
     // Starts a walk: a fresh stamp in this thread's mailbox.

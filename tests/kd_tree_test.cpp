@@ -8,10 +8,12 @@
 #include "geometry/shape_hits.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <set>
 
@@ -102,7 +104,7 @@ Ray randomRay(std::mt19937& random) {
     return ray;
 }
 
-KdTree treeOver(const std::vector<SceneObject>& objects) {
+std::vector<BoundingBox> boxesOf(const std::vector<SceneObject>& objects) {
     std::vector<BoundingBox> boxes;
     // POV-Ray's boxes are rounded to single precision; the tree needs boxes that hold the surface.
     for (const SceneObject& o : objects) {
@@ -110,8 +112,10 @@ KdTree treeOver(const std::vector<SceneObject>& objects) {
         const glm::dvec3 margin = 1e-5 * (glm::abs(b.minimum) + glm::abs(b.maximum)) + 1e-9;
         boxes.push_back({b.minimum - margin, b.maximum + margin});
     }
-    return KdTree(boxes);
+    return boxes;
 }
+
+KdTree treeOver(const std::vector<SceneObject>& objects) { return KdTree(boxesOf(objects)); }
 
 TEST(KdTree, FindsTheClosestHitOfABruteForceLoop) {
     std::mt19937 random(12345);
@@ -155,6 +159,33 @@ TEST(KdTree, GivesTheSameAnswersFromManyThreads) {
     for (std::size_t i = 0; i < rays.size(); ++i) expected[i] = bruteForce(objects, rays[i]);
     tbb::parallel_for(std::size_t(0), rays.size(), [&](std::size_t i) { found[i] = throughTree(tree, objects, rays[i]); });
     EXPECT_EQ(found, expected);
+}
+
+// Large trees are built on several threads at once; the tree must come out the same as on one.
+TEST(KdTree, IsBuiltTheSameOnOneThreadAsOnMany) {
+    std::mt19937 random(31);
+    const auto objects = randomScene(random, 12000);
+    std::unique_ptr<KdTree> alone;
+    {
+        tbb::global_control oneThread(tbb::global_control::max_allowed_parallelism, 1);
+        alone = std::make_unique<KdTree>(boxesOf(objects));
+    }
+    const KdTree together = treeOver(objects);
+    const KdTree::Shape a = alone->shape(), b = together.shape();
+    EXPECT_EQ(a.nodes, b.nodes);
+    EXPECT_EQ(a.leaves, b.leaves);
+    EXPECT_EQ(a.emptyLeaves, b.emptyLeaves);
+    EXPECT_EQ(a.references, b.references);
+    EXPECT_EQ(a.depth, b.depth);
+    int hits = 0;
+    for (int r = 0; r < 400; ++r) {
+        const Ray ray = randomRay(random);
+        const Closest expected = bruteForce(objects, ray);
+        ASSERT_EQ(throughTree(together, objects, ray), expected) << "ray " << r;
+        ASSERT_EQ(throughTree(*alone, objects, ray), expected) << "ray " << r;
+        hits += expected.item >= 0;
+    }
+    EXPECT_GT(hits, 100);
 }
 
 // A mesh's triangles through its tree give the same hits as testing every triangle.
