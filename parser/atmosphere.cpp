@@ -49,6 +49,8 @@ Fog Parser::parseFog() {
     }
     for (;;) {
         if (nextIsColor()) {
+            // POV-Ray's fog (alone) reads `color color White` as `color White`; ASE writes it so.
+            while (peek().is(Keyword::Color) || peek().is(Keyword::Colour)) take();
             fog.color = parseColor();
             continue;
         }
