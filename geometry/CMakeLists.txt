@@ -6,6 +6,7 @@ add_library(povtrace_geometry STATIC
   intersect.cpp
   bounds.cpp
   kd_tree.cpp
+  corner_weights.cpp
   statistics.cpp
 )
 target_include_directories(povtrace_geometry PUBLIC ${PROJECT_SOURCE_DIR})

@@ -759,7 +759,7 @@ void Parser::parseMeshTriangle(MeshData& data, bool smooth) {
     if (peek().is(Keyword::Texture)) {
         addTexture(0);
     } else if (peek().is(Keyword::TextureList)) {
-        notRendered(take().location, "a texture_list blended across a triangle (the first texture is drawn)");
+        take();
         expect(TokenKind::LeftBrace, "after 'texture_list'");
         for (int i = 0; i < 3; ++i) addTexture(i);
         expect(TokenKind::RightBrace, "to close the texture_list");
@@ -851,8 +851,6 @@ Shape Parser::parseMesh2() {
             if (triangle.textures[corner] >= 0)
                 checkIndex(triangle.textures[corner], data->textures, where, "Texture index out of range in mesh2.");
         }
-        if (triangle.interpolatesTextures())
-            notRendered(where, "three textures blended across a mesh2 face (the first texture is drawn)");
         const auto& v = triangle.vertices;
         if (degenerateTriangle(data->vertices[v[0]], data->vertices[v[1]], data->vertices[v[2]])) continue;
         data->triangles.push_back(triangle);

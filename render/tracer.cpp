@@ -1,5 +1,7 @@
 #include "render/tracer.h"
 
+#include "geometry/corner_weights.h"
+
 #include "geometry/intersect.h"
 #include "geometry/statistics.h"
 #include "render/atmosphere.h"
@@ -147,14 +149,27 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
     lookup_.noiseGenerator = scene.globals.noiseGenerator.value_or(scene.languageVersion < 3.5 ? 1 : 2);
 }
 
-const Texture* Tracer::textureAt(const Hit& hit, bool fromInside) const {
+Tracer::WeightedTextures Tracer::texturesAt(const Hit& hit, const glm::dvec3& point, bool fromInside) const {
     const Appearance& appearance = appearances_.of(hit.primitive);
-    if (fromInside && appearance.interiorTexture) return appearance.interiorTexture;
-    if (hit.element >= 0 && !appearance.meshTextures.empty()) {
-        const int slot = std::get<Mesh>(hit.primitive->shape).data->triangles[std::size_t(hit.element)].textures[0];
-        if (slot >= 0) return appearance.meshTextures[std::size_t(slot)];
+    WeightedTextures found;
+    found.textures[0] = appearance.texture;
+    if (fromInside && appearance.interiorTexture) {
+        found.textures[0] = appearance.interiorTexture;
+    } else if (hit.element >= 0 && !appearance.meshTextures.empty()) {
+        const MeshData& mesh = *std::get<Mesh>(hit.primitive->shape).data;
+        const MeshTriangle& triangle = mesh.triangles[std::size_t(hit.element)];
+        if (triangle.interpolatesTextures()) {
+            const glm::dvec3 local = hit.primitive->transform.inversePoint(point);
+            const auto& v = triangle.vertices;
+            found.weights = cornerWeights(local, mesh.vertices[v[0]], mesh.vertices[v[1]], mesh.vertices[v[2]]);
+            found.count = 3;
+            for (int corner = 0; corner < 3; ++corner)
+                found.textures[corner] = appearance.meshTextures[std::size_t(triangle.textures[corner])];
+        } else if (triangle.textures[0] >= 0) {
+            found.textures[0] = appearance.meshTextures[std::size_t(triangle.textures[0])];
+        }
     }
-    return appearance.texture;
+    return found;
 }
 
 void Tracer::describeIndex(std::size_t& objects, std::size_t& unbounded, KdTree::Shape& tree) const {
@@ -315,10 +330,19 @@ Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double wei
     glm::dvec3 rawNormal = hit.normal;
     const bool fromInside = glm::dot(rawNormal, ray.direction) > 0.0;
     if (fromInside) rawNormal = -rawNormal;
-    const Texture* texture = textureAt(hit, fromInside);
     // Each light's colour after the shadow test, shared by all layers and blended textures of the hit.
     std::vector<std::optional<glm::dvec3>> lightCache(scene_.lights.size());
-    return textureColor(*texture, point, rawNormal, ray, hit, weight, state, lightCache);
+    const WeightedTextures textures = texturesAt(hit, point, fromInside);
+    if (textures.count == 1) return textureColor(*textures.textures[0], point, rawNormal, ray, hit, weight, state, lightCache);
+    Radiance sum;
+    for (int i = 0; i < textures.count; ++i) {
+        const double w = textures.weights[i];
+        if (w < scene_.globals.adcBailout) continue;  // as POV-Ray, a texture that counts for next to nothing is left out
+        const Radiance r = textureColor(*textures.textures[i], point, rawNormal, ray, hit, weight, state, lightCache);
+        sum.rgb += w * r.rgb;
+        sum.transmit += w * r.transmit;
+    }
+    return sum;
 }
 
 Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
@@ -539,8 +563,13 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     std::int64_t& blocker = blockers.byLight[std::size_t(&light - scene_.lights.data())];
     auto filterAt = [&](const Hit& hit) {
         const bool fromInside = glm::dot(hit.normal, ray.direction) > 0.0;
-        const Texture* texture = textureAt(hit, fromInside);
-        return shadowFilter(*texture, ray.at(hit.distance), hit, interiors);
+        const glm::dvec3 point = ray.at(hit.distance);
+        const WeightedTextures textures = texturesAt(hit, point, fromInside);
+        if (textures.count == 1) return shadowFilter(*textures.textures[0], point, hit, interiors);
+        glm::dvec3 sum(0.0);
+        for (int i = 0; i < textures.count; ++i)
+            sum += double(textures.weights[i]) * shadowFilter(*textures.textures[i], point, hit, interiors);
+        return sum;
     };
     threadStatistics().countRay(RayKind::Shadow);
     if (blocker >= 0) {

@@ -74,9 +74,15 @@ private:
         glm::dvec3 normal{0.0};  // as the geometry gives it: out of the solid
         int element = -1;        // the triangle of a mesh
     };
-    // The texture drawn where the ray hit: the interior texture seen from inside, a mesh triangle's
-    // own texture, or the object's.
-    const Texture* textureAt(const Hit& hit, bool fromInside) const;
+    // The textures drawn where the ray hit and how much each counts: the interior texture seen from
+    // inside, a mesh face's own texture or its three textures weighted by the corners' nearness
+    // (POV-Ray's Determine_Textures), or the object's.
+    struct WeightedTextures {
+        std::array<float, 3> weights{1.0f, 0.0f, 0.0f};
+        std::array<const Texture*, 3> textures{};
+        int count = 1;
+    };
+    WeightedTextures texturesAt(const Hit& hit, const glm::dvec3& point, bool fromInside) const;
 
     // `kind` says what made the ray, for the statistics; a transmitted ray (carrying on through a
     // surface that does not bend it) does not count as a new trace level.

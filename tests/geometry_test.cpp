@@ -2,6 +2,7 @@
 // objects, CSG and clipping, polynomial roots and POV-Ray's bounding boxes.
 
 #include "geometry/bounds.h"
+#include "geometry/corner_weights.h"
 #include "geometry/intersect.h"
 #include "geometry/roots.h"
 
@@ -290,6 +291,40 @@ TEST(Renderable, PrimitivesMeshesAndCsgOfThem) {
     EXPECT_TRUE(renderable(object(Mesh{})));
     EXPECT_FALSE(renderable(csg(CsgKind::Union, {object(Box{}), object(Superellipsoid{})})));
     EXPECT_TRUE(fullyIntersectable(object(Mesh{})));
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Corner weights: a mesh face's three textures, weighed as POV-Ray's Determine_Textures weighs them.
+
+TEST(CornerWeights, ACornerCountsAloneAtItself) {
+    const glm::dvec3 a(0, 0, 0), b(2, 0, 0), c(0, 3, 1);
+    const auto w = cornerWeights(a, a, b, c);
+    EXPECT_FLOAT_EQ(w[0], 1.0f);
+    EXPECT_FLOAT_EQ(w[1], 0.0f);
+    EXPECT_FLOAT_EQ(w[2], 0.0f);
+}
+
+TEST(CornerWeights, TheCentroidWeighsAllAlike) {
+    const glm::dvec3 a(1, 0, 0), b(0, 2, 0), c(0, 0, 3);
+    const auto w = cornerWeights((a + b + c) / 3.0, a, b, c);
+    for (float weight : w) EXPECT_NEAR(weight, 1.0f / 3.0f, 1e-6);
+}
+
+TEST(CornerWeights, AreBarycentricInsideTheTriangle) {
+    const glm::dvec3 a(-1, 0.5, 2), b(3, 1, -1), c(0.5, 4, 0);
+    const double u = 0.2, v = 0.3;  // the point's barycentric coordinates for b and c
+    const glm::dvec3 point = (1 - u - v) * a + u * b + v * c;
+    const auto w = cornerWeights(point, a, b, c);
+    EXPECT_NEAR(w[0], 1 - u - v, 1e-6);
+    EXPECT_NEAR(w[1], u, 1e-6);
+    EXPECT_NEAR(w[2], v, 1e-6);
+}
+
+TEST(CornerWeights, AFlatTriangleGivesEveryCornerItsShare) {
+    // All determinants vanish: each fraction is 0, so each corner weighs 1 before normalising.
+    const glm::dvec3 a(0, 0, 0);
+    const auto w = cornerWeights(a, a, a, a);
+    for (float weight : w) EXPECT_FLOAT_EQ(weight, 1.0f / 3.0f);
 }
 
 }  // namespace
