@@ -50,7 +50,9 @@ add_bad_input_test(unknown_output_format "error: .*\\+FZ"                       
 # ---------------------------------------------------------------------------------------------------
 # Reference tests: every scene under scenes/, rendered by POV-Ray during the test run and by povtrace
 # at the same switches, compared by `povtrace compare` (at most 0.5% of pixels off by more than 0.02).
-# A scene may ask for stricter criteria with a line `// reference: --max-fraction 0.001`.
+# A scene may ask for stricter criteria with a line `// reference: --max-fraction 0.001`, or for more
+# switches for both renderers (`// reference: +L/some/folder`); a folder's reference.txt adds lines
+# to each scene in it.
 # scenes/expected_failures.txt lists "scene variant reason" for known mismatches; such a test fails
 # when the scene starts to match, so that the list stays honest.
 set(POVTRACE_REFERENCE_VARIANTS "noaa;aa")
@@ -67,6 +69,13 @@ foreach(scene ${reference_scenes})
   string(REGEX REPLACE "\\.pov$" "" name ${relative})
   string(REPLACE "/" "." test_name ${name})
   file(STRINGS ${scene} criteria_lines REGEX "^// reference: ")
+  # Scenes written by other programs are kept as written: their folder's reference.txt holds the lines.
+  get_filename_component(scene_folder ${scene} DIRECTORY)
+  if(EXISTS ${scene_folder}/reference.txt)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scene_folder}/reference.txt)
+    file(STRINGS ${scene_folder}/reference.txt folder_lines REGEX "^// reference: ")
+    list(APPEND criteria_lines ${folder_lines})
+  endif()
   set(criteria "")
   foreach(line ${criteria_lines})
     string(REGEX REPLACE "^// reference: " "" line ${line})

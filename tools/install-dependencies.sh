@@ -12,6 +12,7 @@ packages=(
   povray povray-includes                 # the reference renderer and the standard include library
   povray-examples                        # the conformance corpus (tools/conformance/run)
   python3                                # the golden-test and conformance runners
+  openbabel                              # babel_povray3.inc, which scenes/exporters/openbabel include
 )
 
 missing=()
