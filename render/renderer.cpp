@@ -104,9 +104,13 @@ private:
         return {encode(s.r), encode(s.g), encode(s.b), s.a};
     }
 
+    // POV-Ray's colour distance: the channels' differences summed. Transparency counts only where
+    // the picture keeps it (+UA): without an alpha channel POV-Ray's pixels carry none (measured: a
+    // see-through surface over sticks gets twice the supersampled pixels when it counted).
     bool differ(const Sample& a, const Sample& b) const {
         const Sample d = glm::abs(a - b);
-        return d.r + d.g + d.b + d.a >= settings_.antialias.threshold;
+        const double alpha = settings_.outputAlpha ? d.a : 0.0;
+        return d.r + d.g + d.b + alpha >= settings_.antialias.threshold;
     }
 
     std::size_t index(int x, int y) const { return std::size_t(y) * settings_.width + x; }
