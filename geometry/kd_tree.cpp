@@ -3,11 +3,11 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace povtrace {
 
@@ -90,14 +90,16 @@ struct Split {
 
 // The heuristic's cost of splitting `voxel` at `position` on `axis` with the given item counts,
 // the flat items put on the cheaper side.
-void consider(const FloatBox& voxel, double voxelArea, int axis, float position, std::size_t left,
-              std::size_t planar, std::size_t right, Split& best) {
+inline void consider(const FloatBox& voxel, double voxelArea, int axis, float position, std::size_t left,
+                     std::size_t planar, std::size_t right, Split& best) {
     // A plane on the voxel's face separates nothing.
     if (position <= voxel.minimum[axis] || position >= voxel.maximum[axis]) return;
-    FloatBox lower = voxel, upper = voxel;
-    lower.maximum[axis] = position;
-    upper.minimum[axis] = position;
-    const double pLeft = area(lower) / voxelArea, pRight = area(upper) / voxelArea;
+    // Each child's area: the face across the axis twice, and the rim round it times its length.
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    const double widthA = double(voxel.maximum[a]) - voxel.minimum[a], widthB = double(voxel.maximum[b]) - voxel.minimum[b];
+    const double face = widthA * widthB, rim = widthA + widthB;
+    const double below = double(position) - voxel.minimum[axis], above = double(voxel.maximum[axis]) - position;
+    const double pLeft = 2.0 * (face + rim * below) / voxelArea, pRight = 2.0 * (face + rim * above) / voxelArea;
     auto cost = [&](std::size_t nLeft, std::size_t nRight) {
         const double bonus = nLeft == 0 || nRight == 0 ? kEmptyBonus : 1.0;
         return bonus * (kTraversalCost + kIntersectionCost * (pLeft * double(nLeft) + pRight * double(nRight)));
@@ -191,6 +193,91 @@ struct KdTree::Builder {
         ++out.shape.leaves;
         if (count == 0) ++out.shape.emptyLeaves;
         out.shape.references += count;
+    }
+
+    // Large nodes are split by binning instead: each axis cut into kBins slabs, the items' clipped
+    // boxes counted by the slab they start and end in, the heuristic tried at every slab boundary.
+    // No events to sort, and linear in the items; the exact sweep takes over below kBinnedItems,
+    // where it has a few thousand items to sort and finds the exact best planes near the leaves.
+    static constexpr std::size_t kBinnedItems = 4096;
+    static constexpr int kBins = 64;
+
+    void buildBinned(std::vector<std::uint32_t> items, const FloatBox& voxel, int depth, Subtree& out) {
+        const std::size_t count = items.size();
+        const Split split = count > kBinnedItems && depth < maxDepth ? binnedSplit(items, voxel) : Split{};
+        if (split.axis < 0 || split.cost >= kIntersectionCost * double(count))
+            return build(eventsOf(items, voxel), count, voxel, depth, out);
+        out.shape.depth = std::max(out.shape.depth, depth);
+
+        const int axis = split.axis;
+        FloatBox lowerVoxel = voxel, upperVoxel = voxel;
+        lowerVoxel.maximum[axis] = split.position;
+        upperVoxel.minimum[axis] = split.position;
+        // The sides as the exact partition gives them (see partition()).
+        std::vector<std::uint32_t> lower, upper;
+        for (const std::uint32_t item : items) {
+            const FloatBox clipped = overlap(boxes[item], voxel);
+            const float low = clipped.minimum[axis], high = clipped.maximum[axis];
+            if (low == high) {
+                (low < split.position || (low == split.position && split.planarLeft) ? lower : upper).push_back(item);
+            } else {
+                if (low < split.position) lower.push_back(item);
+                if (high > split.position) upper.push_back(item);
+            }
+        }
+        std::vector<std::uint32_t>().swap(items);
+
+        const std::size_t index = out.nodes.size();
+        out.nodes.emplace_back();
+        Subtree upperTree;
+        tbb::parallel_invoke([&] { buildBinned(std::move(lower), lowerVoxel, depth + 1, out); },
+                             [&] { buildBinned(std::move(upper), upperVoxel, depth + 1, upperTree); });
+        const auto second = std::uint32_t(out.nodes.size());
+        out.append(upperTree);
+        Node& node = out.nodes[index];
+        node.split = split.position;
+        node.axisOrCount = std::uint32_t(axis);
+        node.other = second;
+    }
+
+    Split binnedSplit(const std::vector<std::uint32_t>& items, const FloatBox& voxel) const {
+        Split best;
+        const double voxelArea = area(voxel);
+        if (!(voxelArea > 0)) return best;
+        for (int k = 0; k < 3; ++k) {
+            const double lowest = voxel.minimum[k], extent = double(voxel.maximum[k]) - lowest;
+            if (!(extent > 0)) continue;
+            const double binsPerUnit = kBins / extent;
+            auto bin = [&](float position) {
+                return std::clamp(int((double(position) - lowest) * binsPerUnit), 0, kBins - 1);
+            };
+            std::array<std::size_t, kBins> starts{}, ends{};
+            for (const std::uint32_t item : items) {
+                ++starts[std::size_t(bin(std::max(boxes[item].minimum[k], voxel.minimum[k])))];
+                ++ends[std::size_t(bin(std::min(boxes[item].maximum[k], voxel.maximum[k])))];
+            }
+            // At the boundary below bin i: the items starting in a lower bin reach below it, those
+            // ending in bin i or above reach above it (an estimate: only the choice rests on it).
+            std::size_t below = 0, above = items.size();
+            for (int i = 1; i < kBins; ++i) {
+                below += starts[std::size_t(i - 1)];
+                above -= ends[std::size_t(i - 1)];
+                const auto position = float(lowest + extent * i / kBins);
+                consider(voxel, voxelArea, k, position, below, 0, above, best);
+            }
+        }
+        return best;
+    }
+
+    // The sorted events of `items`' boxes clipped to `voxel`, for the exact sweep.
+    Events eventsOf(const std::vector<std::uint32_t>& items, const FloatBox& voxel) const {
+        Events events;
+        for (auto& list : events) list.reserve(2 * items.size());
+        for (const std::uint32_t item : items) addEvents(overlap(boxes[item], voxel), item, events);
+        auto sortAxis = [&](int k) { std::sort(events[std::size_t(k)].begin(), events[std::size_t(k)].end()); };
+        if (items.size() > kBinnedItems) tbb::parallel_for(0, 3, sortAxis);  // only where binning gave up
+        else for (int k = 0; k < 3; ++k) sortAxis(k);
+        return events;
     }
 
     // Builds the node over `events` (its `count` items, clipped to `voxel`) at the end of `out`.
@@ -298,36 +385,30 @@ KdTree::KdTree(const std::vector<BoundingBox>& boxes) : mailboxes_(std::make_uni
     if (boxes.empty()) return;
     Builder builder;
     builder.boxes.resize(boxes.size());
-    Events events;
-    for (int k = 0; k < 3; ++k) events[k].reserve(2 * boxes.size());
-    for (std::uint32_t i = 0; i < boxes.size(); ++i) {
+    FloatBox all{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
         FloatBox& box = builder.boxes[i];
         for (int k = 0; k < 3; ++k) {
             box.minimum[k] = roundedDown(boxes[i].minimum[k]);
             box.maximum[k] = roundedUp(boxes[i].maximum[k]);
-        }
-        addEvents(box, i, events);
-    }
-    FloatBox all{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
-    for (const FloatBox& box : builder.boxes)
-        for (int k = 0; k < 3; ++k) {
             all.minimum[k] = std::min(all.minimum[k], box.minimum[k]);
             all.maximum[k] = std::max(all.maximum[k], box.maximum[k]);
         }
-    tbb::parallel_for(0, 3, [&](int k) { tbb::parallel_sort(events[k].begin(), events[k].end()); });
+    }
     // pbrt's depth limit: deep enough for any sensible scene, and a bound on the walk's stack.
     builder.maxDepth = std::min(kMaxDepth, int(std::lround(8 + 1.3 * std::log2(double(boxes.size())))));
     for (int k = 0; k < 3; ++k) {
         bounds_.minimum[k] = all.minimum[k];
         bounds_.maximum[k] = all.maximum[k];
     }
+    std::vector<std::uint32_t> everything(boxes.size());
+    std::iota(everything.begin(), everything.end(), 0u);
     Subtree tree;
-    builder.build(std::move(events), boxes.size(), all, 0, tree);
+    builder.buildBinned(std::move(everything), all, 0, tree);
     nodes_ = std::move(tree.nodes);
     items_ = std::move(tree.items);
-    const std::size_t items = shape_.items;
     shape_ = tree.shape;
-    shape_.items = items;
+    shape_.items = boxes.size();
     shape_.nodes = nodes_.size();
 }
 
