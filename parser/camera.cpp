@@ -96,7 +96,10 @@ void Parser::parseCamera() {
         case Keyword::Direction: camera.direction = parseVector(); break;
         case Keyword::Sky: camera.sky = parseVector(); break;
         case Keyword::Angle: {
-            angle = parseFloat();
+            // An orthographic camera's angle may go without its value, which is then 0 (POV-Ray's
+            // Allow_Float): it still sizes the camera as an angle does. Blender writes it so.
+            const bool bare = camera.projection == Projection::Orthographic && !beginsFloat(peekOperator());
+            angle = bare ? 0.0 : parseFloat();
             if (*angle < 0) throw SceneError(token.location, "negative viewing angle");
             // Only the flat projections need less than 180 degrees; fisheye and the like take more.
             if (*angle >= 180 && isFlat(camera.projection))
