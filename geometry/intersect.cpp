@@ -66,6 +66,9 @@ void hitsOf(const SceneObject& object, const Ray& ray, double lo, double hi, boo
 // turns an inverted union into the intersection of its inverted children (De Morgan), which keeps a
 // child's surface only outside the other children: an inverted union loses its inner surfaces, as a
 // merge does, and stays that way however often it is inverted again.
+//
+// Hits are appended to `hits` and then weeded and moved there, level by level, so that none is
+// copied from list to list on its way up.
 void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, bool inverted,
                std::vector<SurfaceHit>& hits) {
     const auto* csg = std::get_if<Csg>(&object.shape);
@@ -78,14 +81,18 @@ void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, 
     const CsgKind kind = csg->kind == CsgKind::Union && inverted ? CsgKind::Merge : csg->kind;
     for (std::size_t i = 0; i < csg->children.size(); ++i) {
         const bool subtracted = csg->kind == CsgKind::Difference && i > 0;
-        ScratchHits<SurfaceHit> childHits;
-        hitsOf(csg->children[i], ray, lo, hi, inverted || subtracted, *childHits);
-        for (SurfaceHit& hit : *childHits) {
+        const std::size_t first = hits.size();
+        hitsOf(csg->children[i], ray, lo, hi, inverted || subtracted, hits);
+        std::size_t kept = first;
+        for (std::size_t j = first; j < hits.size(); ++j) {
+            SurfaceHit& hit = hits[j];
             if (!csgKeeps(*csg, kind, i, ray.at(hit.distance))) continue;
             // The subtracted children's surfaces face into them.
             if (subtracted) hit.normal = -hit.normal;
-            hits.push_back(hit);
+            if (kept != j) hits[kept] = hit;  // most are kept where they are
+            ++kept;
         }
+        hits.resize(kept);
     }
 }
 
@@ -101,6 +108,16 @@ bool passesBounds(const SceneObject& object, const Ray& local) {
     return true;
 }
 
+// A hit's normal in the object's parent space: through the transformation, unit length, flipped by
+// `inverse`. Left alone where nothing moves it, so that it keeps the signs of its zeros, as
+// POV-Ray's does.
+glm::dvec3 worldNormal(const SceneObject& object, const glm::dvec3& local) {
+    glm::dvec3 normal = object.transform.isIdentity() ? local : object.transform.normal(local);
+    const double length = glm::length(normal);
+    if (length > 0) normal /= length;
+    return object.inverse ? -normal : normal;
+}
+
 }  // namespace
 
 namespace {
@@ -109,22 +126,22 @@ void hitsOf(const SceneObject& object, const Ray& ray, double minDistance, doubl
             std::vector<SurfaceHit>& hits) {
     const Ray local{object.transform.inversePoint(ray.origin), object.transform.inverseDirection(ray.direction)};
     if (!object.boundedBy.empty() && !passesBounds(object, local)) return;
-    ScratchHits<SurfaceHit> found;
-    localHits(object, local, minDistance, maxDistance, inverted || object.inverse, *found);
-    for (SurfaceHit& hit : *found) {
+    const std::size_t first = hits.size();
+    localHits(object, local, minDistance, maxDistance, inverted || object.inverse, hits);
+    std::size_t kept = first;
+    for (std::size_t j = first; j < hits.size(); ++j) {
+        SurfaceHit& hit = hits[j];
         if (!object.clippedBy.empty()) {
             const glm::dvec3 p = local.at(hit.distance);
-            const bool kept = std::all_of(object.clippedBy.begin(), object.clippedBy.end(),
-                                          [&](const SceneObject& clip) { return inside(clip, p); });
-            if (!kept) continue;
+            const bool inClip = std::all_of(object.clippedBy.begin(), object.clippedBy.end(),
+                                            [&](const SceneObject& clip) { return inside(clip, p); });
+            if (!inClip) continue;
         }
-        // Left alone where nothing moves it, so that it keeps the signs of its zeros, as POV-Ray's does.
-        glm::dvec3 normal = object.transform.isIdentity() ? hit.normal : object.transform.normal(hit.normal);
-        const double length = glm::length(normal);
-        if (length > 0) normal /= length;
-        if (object.inverse) normal = -normal;
-        hits.push_back({hit.distance, normal, hit.object, hit.element});
+        hit.normal = worldNormal(object, hit.normal);
+        if (kept != j) hits[kept] = hit;  // most are kept where they are
+        ++kept;
     }
+    hits.resize(kept);
 }
 
 }  // namespace
@@ -135,6 +152,14 @@ void allHits(const SceneObject& object, const Ray& ray, double minDistance, doub
 }
 
 std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance) {
+    // A plain primitive, the common case, straight to its nearest hit: no lists of every hit.
+    if (!std::holds_alternative<Csg>(object.shape) && object.boundedBy.empty() && object.clippedBy.empty()) {
+        const Ray local{object.transform.inversePoint(ray.origin), object.transform.inverseDirection(ray.direction)};
+        ScratchHits<LocalHit> scratch;
+        LocalHit hit;
+        if (!shapeNearestHit(object.shape, local, minDistance, maxDistance, *scratch, hit)) return std::nullopt;
+        return SurfaceHit{hit.distance, worldNormal(object, hit.normal), &object, hit.element};
+    }
     ScratchHits<SurfaceHit> scratch;
     std::vector<SurfaceHit>& hits = *scratch;
     allHits(object, ray, minDistance, maxDistance, hits);

@@ -186,7 +186,9 @@ bool triangleHit(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, 
     const glm::dvec3 e1 = b - a, e2 = c - a;
     const glm::dvec3 p = glm::cross(ray.direction, e2);
     const double det = glm::dot(e1, p);
-    if (std::abs(det) < kEpsilon * glm::length(ray.direction) * glm::length(e1) * glm::length(e2)) return false;
+    // |det| against kEpsilon |d| |e1| |e2|, squared: no square roots.
+    if (det * det < kEpsilon * kEpsilon * glm::dot(ray.direction, ray.direction) * glm::dot(e1, e1) * glm::dot(e2, e2))
+        return false;
     const glm::dvec3 s = ray.origin - a;
     u = glm::dot(s, p) / det;
     if (u < 0 || u > 1) return false;
@@ -240,21 +242,59 @@ void polygonHits(const Polygon& polygon, const Ray& ray, double lo, double hi, H
     if (inside) add(hits, t, normal, lo, hi);
 }
 
-void meshTriangleHit(const MeshData& data, std::uint32_t index, const Ray& ray, double lo, double hi, Hits& hits) {
+// Where the ray crosses triangle `index` within (lo, hi), at (u, v) across it.
+bool meshTriangleCrossing(const MeshData& data, std::uint32_t index, const Ray& ray, double lo, double hi, double& t,
+                          double& u, double& v) {
     const MeshTriangle& tri = data.triangles[index];
-    const glm::dvec3 &a = data.vertices[tri.vertices[0]], &b = data.vertices[tri.vertices[1]],
-                     &c = data.vertices[tri.vertices[2]];
-    double t, u, v;
-    const bool hit = triangleHit(a, b, c, ray, t, u, v) && t > lo && t < hi;
+    const bool hit = triangleHit(data.vertices[tri.vertices[0]], data.vertices[tri.vertices[1]],
+                                 data.vertices[tri.vertices[2]], ray, t, u, v) &&
+                     t > lo && t < hi;
     threadStatistics().countTest(Extra::MeshTriangle, hit);
-    if (!hit) return;
-    glm::dvec3 normal = triangleNormal(a, b, c);
+    return hit;
+}
+
+glm::dvec3 meshTriangleNormal(const MeshData& data, std::uint32_t index, double u, double v) {
+    const MeshTriangle& tri = data.triangles[index];
+    glm::dvec3 normal = triangleNormal(data.vertices[tri.vertices[0]], data.vertices[tri.vertices[1]],
+                                       data.vertices[tri.vertices[2]]);
     if (tri.smooth()) {
         const glm::dvec3 smooth = (1 - u - v) * data.normals[tri.normals[0]] + u * data.normals[tri.normals[1]] +
                                   v * data.normals[tri.normals[2]];
         if (glm::dot(smooth, smooth) > 0) normal = smooth;
     }
-    hits.push_back({t, normal, int(index)});
+    return normal;
+}
+
+void meshTriangleHit(const MeshData& data, std::uint32_t index, const Ray& ray, double lo, double hi, Hits& hits) {
+    double t, u, v;
+    if (meshTriangleCrossing(data, index, ray, lo, hi, t, u, v))
+        hits.push_back({t, meshTriangleNormal(data, index, u, v), int(index)});
+}
+
+// The nearest crossing only: the tree's walk stops at the first cell beyond it, and only that
+// triangle's normal is worked out. Of crossings at the same distance the first found is kept, as
+// the first of the list of every hit would be.
+bool meshNearestHit(const Mesh& mesh, const Ray& ray, double lo, double hi, LocalHit& nearest) {
+    const MeshData& data = *mesh.data;
+    double bestT = hi, bestU = 0, bestV = 0;
+    std::int64_t best = -1;
+    auto test = [&](std::uint32_t i) {
+        double t, u, v;
+        if (meshTriangleCrossing(data, i, ray, lo, bestT, t, u, v)) bestT = t, bestU = u, bestV = v, best = i;
+    };
+    if (data.triangleTree) {
+        double limit = hi;
+        data.triangleTree->forEachCandidate(ray, limit, [&](std::uint32_t i, double& maxDistance) {
+            test(i);
+            if (best >= 0) maxDistance = bestT;
+            return true;
+        });
+    } else {
+        for (std::uint32_t i = 0; i < data.triangles.size(); ++i) test(i);
+    }
+    if (best < 0) return false;
+    nearest = {bestT, meshTriangleNormal(data, std::uint32_t(best), bestU, bestV), int(best)};
+    return true;
 }
 
 void meshHits(const Mesh& mesh, const Ray& ray, double lo, double hi, Hits& hits) {
@@ -307,7 +347,7 @@ void quadricHits(const Quadric& q, const Ray& ray, double lo, double hi, Hits& h
 
 std::shared_ptr<const KdTree> buildTriangleTree(const MeshData& mesh) {
     // Below this many triangles testing them all is as quick as walking a tree.
-    constexpr std::size_t kFewTriangles = 64;
+    constexpr std::size_t kFewTriangles = 16;
     if (mesh.triangles.size() < kFewTriangles) return nullptr;
     std::vector<BoundingBox> boxes;
     boxes.reserve(mesh.triangles.size());
@@ -365,6 +405,21 @@ void shapeHits(const Shape& shape, const Ray& ray, double lo, double hi, std::ve
     const std::size_t before = hits.size();
     std::visit(HitsOf{ray, lo, hi, hits}, shape);
     threadStatistics().countTest(shape, hits.size() > before);
+}
+
+bool shapeNearestHit(const Shape& shape, const Ray& ray, double lo, double hi, std::vector<LocalHit>& scratch,
+                     LocalHit& nearest) {
+    if (const auto* mesh = std::get_if<Mesh>(&shape)) {
+        const bool hit = meshNearestHit(*mesh, ray, lo, hi, nearest);
+        threadStatistics().countTest(shape, hit);
+        return hit;
+    }
+    scratch.clear();
+    shapeHits(shape, ray, lo, hi, scratch);
+    if (scratch.empty()) return false;
+    nearest = *std::min_element(scratch.begin(), scratch.end(),
+                                [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
+    return true;
 }
 
 namespace {
