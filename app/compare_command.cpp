@@ -100,6 +100,7 @@ int compareFiles(const std::vector<std::string>& files, const CompareFlags& flag
 }
 
 int runCompare(const std::vector<std::string>& arguments) {
+    const ImageModulePreload imageModuleLoading;  // while POV-Ray and povtrace render
     CompareFlags flags;
     std::vector<std::string> switches;
     if (!arguments.empty() && arguments[0] == "--images") {

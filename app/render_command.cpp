@@ -2,6 +2,7 @@
 
 #include "app/render_job.h"
 #include "app/render_statistics.h"
+#include "image/image_io.h"
 #include "lexer/diagnostic.h"
 
 #include <iomanip>
@@ -49,6 +50,8 @@ int runRender(const std::vector<std::string>& arguments) {
         std::cout << kUsage;
         return 0;
     }
+    // OpenImageIO loads while the scene is read and traced; it is needed for the picture at the end.
+    const ImageModulePreload imageModuleLoading;
     // Each frame of an animation is parsed afresh, as POV-Ray does; the first failure ends the run.
     const AnimationPlan plan = planAnimation(*options);
     std::optional<DebugStream> debug;

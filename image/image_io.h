@@ -1,10 +1,12 @@
 #pragma once
-// Every image povtrace reads or writes goes through OpenImageIO.
+// Every image povtrace reads or writes goes through OpenImageIO, in a module loaded when first
+// needed (image_module.h).
 
 #include "image/image.h"
 
 #include <filesystem>
 #include <string>
+#include <thread>
 
 namespace povtrace {
 
@@ -35,5 +37,19 @@ void writeImage(const std::filesystem::path& path, const Image& image, const Wri
 
 // Reads any format OpenImageIO knows as RGBA floats, as the file stores them (no gamma decoding).
 Image readImage(const std::filesystem::path& path);
+
+// Starts loading the image module on another thread, so that it is there when the picture is
+// written; waits for that thread when it goes out of scope (a process must not exit while a library
+// is being loaded).
+class ImageModulePreload {
+public:
+    ImageModulePreload();
+    ~ImageModulePreload();
+    ImageModulePreload(const ImageModulePreload&) = delete;
+    ImageModulePreload& operator=(const ImageModulePreload&) = delete;
+
+private:
+    std::thread loader_;
+};
 
 }  // namespace povtrace
