@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 namespace povtrace {
 
@@ -210,9 +211,7 @@ struct KdTree::Builder {
         out.shape.depth = std::max(out.shape.depth, depth);
 
         const int axis = split.axis;
-        FloatBox lowerVoxel = voxel, upperVoxel = voxel;
-        lowerVoxel.maximum[axis] = split.position;
-        upperVoxel.minimum[axis] = split.position;
+        const auto [lowerVoxel, upperVoxel] = halves(voxel, split);
         // The sides as the exact partition gives them (see partition()).
         std::vector<std::uint32_t> lower, upper;
         for (const std::uint32_t item : items) {
@@ -227,16 +226,40 @@ struct KdTree::Builder {
         }
         std::vector<std::uint32_t>().swap(items);
 
+        addInner(split, true, out, [&](Subtree& into) { buildBinned(std::move(lower), lowerVoxel, depth + 1, into); },
+                 [&](Subtree& into) { buildBinned(std::move(upper), upperVoxel, depth + 1, into); });
+    }
+
+    // The voxel's parts below and above the split plane.
+    static std::pair<FloatBox, FloatBox> halves(const FloatBox& voxel, const Split& split) {
+        FloatBox lower = voxel, upper = voxel;
+        lower.maximum[split.axis] = split.position;
+        upper.minimum[split.axis] = split.position;
+        return {lower, upper};
+    }
+
+    // Adds the inner node of `split` at the end of `out`, its lower child's subtree right after it
+    // and its upper child's after that. `together`: the two are built at once on different
+    // threads, the upper one into a subtree of its own that is spliced on after.
+    template <typename BuildLower, typename BuildUpper>
+    static void addInner(const Split& split, bool together, Subtree& out, BuildLower&& buildLower,
+                         BuildUpper&& buildUpper) {
         const std::size_t index = out.nodes.size();
         out.nodes.emplace_back();
-        Subtree upperTree;
-        tbb::parallel_invoke([&] { buildBinned(std::move(lower), lowerVoxel, depth + 1, out); },
-                             [&] { buildBinned(std::move(upper), upperVoxel, depth + 1, upperTree); });
-        const auto second = std::uint32_t(out.nodes.size());
-        out.append(upperTree);
+        std::uint32_t second;
+        if (together) {
+            Subtree upperTree;
+            tbb::parallel_invoke([&] { buildLower(out); }, [&] { buildUpper(upperTree); });
+            second = std::uint32_t(out.nodes.size());
+            out.append(upperTree);
+        } else {
+            buildLower(out);
+            second = std::uint32_t(out.nodes.size());
+            buildUpper(out);
+        }
         Node& node = out.nodes[index];
         node.split = split.position;
-        node.axisOrCount = std::uint32_t(axis);
+        node.axisOrCount = std::uint32_t(split.axis);
         node.other = second;
     }
 
@@ -286,33 +309,14 @@ struct KdTree::Builder {
         const Split split = count <= 1 || depth >= maxDepth ? Split{} : bestSplit(events, count, voxel);
         if (split.axis < 0 || split.cost >= kIntersectionCost * double(count)) return makeLeaf(events, out);
 
-        const int axis = split.axis;
-        FloatBox lowerVoxel = voxel, upperVoxel = voxel;
-        lowerVoxel.maximum[axis] = split.position;
-        upperVoxel.minimum[axis] = split.position;
+        const auto [lowerVoxel, upperVoxel] = halves(voxel, split);
         Events lower, upper;
         std::size_t lowerCount = 0, upperCount = 0;
         partition(events, split, lowerVoxel, upperVoxel, lower, lowerCount, upper, upperCount);
 
-        const std::size_t index = out.nodes.size();
-        out.nodes.emplace_back();
-        std::uint32_t second;
-        if (lowerCount + upperCount >= kParallelItems) {
-            // The lower half goes straight on at the end of `out`; the upper half into its own.
-            Subtree upperTree;
-            tbb::parallel_invoke([&] { build(std::move(lower), lowerCount, lowerVoxel, depth + 1, out); },
-                                 [&] { build(std::move(upper), upperCount, upperVoxel, depth + 1, upperTree); });
-            second = std::uint32_t(out.nodes.size());
-            out.append(upperTree);
-        } else {
-            build(std::move(lower), lowerCount, lowerVoxel, depth + 1, out);
-            second = std::uint32_t(out.nodes.size());
-            build(std::move(upper), upperCount, upperVoxel, depth + 1, out);
-        }
-        Node& node = out.nodes[index];
-        node.split = split.position;
-        node.axisOrCount = std::uint32_t(axis);
-        node.other = second;
+        addInner(split, lowerCount + upperCount >= kParallelItems, out,
+                 [&](Subtree& into) { build(std::move(lower), lowerCount, lowerVoxel, depth + 1, into); },
+                 [&](Subtree& into) { build(std::move(upper), upperCount, upperVoxel, depth + 1, into); });
     }
 
     // Splits a node's events (freed on the way) into its children's. Items on one side keep their
