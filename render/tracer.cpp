@@ -1,7 +1,6 @@
 #include "render/tracer.h"
 
 #include "geometry/corner_weights.h"
-
 #include "geometry/intersect.h"
 #include "geometry/statistics.h"
 #include "render/atmosphere.h"
@@ -333,7 +332,6 @@ Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double wei
     // Each light's colour after the shadow test, shared by all layers and blended textures of the hit.
     std::vector<std::optional<glm::dvec3>> lightCache(scene_.lights.size());
     const WeightedTextures textures = texturesAt(hit, point, fromInside);
-    if (textures.count == 1) return textureColor(*textures.textures[0], point, rawNormal, ray, hit, weight, state, lightCache);
     Radiance sum;
     for (int i = 0; i < textures.count; ++i) {
         const double w = textures.weights[i];
@@ -565,7 +563,6 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
         const bool fromInside = glm::dot(hit.normal, ray.direction) > 0.0;
         const glm::dvec3 point = ray.at(hit.distance);
         const WeightedTextures textures = texturesAt(hit, point, fromInside);
-        if (textures.count == 1) return shadowFilter(*textures.textures[0], point, hit, interiors);
         glm::dvec3 sum(0.0);
         for (int i = 0; i < textures.count; ++i)
             sum += double(textures.weights[i]) * shadowFilter(*textures.textures[i], point, hit, interiors);
