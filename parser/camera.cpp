@@ -70,7 +70,7 @@ void Parser::parseCamera() {
                     throw SceneError(where.location, "the cylinder camera's type must be 1, 2, 3 or 4");
             }
             if (item == Keyword::MeshCamera) parseMeshCamera(camera.mesh, token);
-            if (!isFlat(*projection)) notRendered(token.location, "camera " + token.text);
+            if (*projection == Projection::MeshCamera) notRendered(token.location, "camera " + token.text);
             continue;
         }
         switch (item) {

@@ -1,6 +1,7 @@
 add_library(povtrace_render STATIC
   appearance.cpp
   atmosphere.cpp
+  camera_rays.cpp
   finish_terms.cpp
   light_ray.cpp
   object_index.cpp

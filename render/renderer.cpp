@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include "render/camera_rays.h"
 #include "render/gamma.h"
 #include "render/jitter.h"
 #include "render/tracer.h"
@@ -82,7 +83,9 @@ public:
 private:
     // POV-Ray's pixel coordinates: an integer (x, y) is the centre of that pixel.
     Sample trace(double x, double y) const {
-        const glm::dvec4 c = tracer_.trace(primaryRay(scene_.camera, x, y, settings_.width, settings_.height));
+        const std::optional<Ray> ray = primaryRay(scene_.camera, x, y, settings_.width, settings_.height);
+        if (!ray) return {0.0, 0.0, 0.0, 0.0};
+        const glm::dvec4 c = tracer_.trace(*ray);
         return {c.r, c.g, c.b, 1.0 - c.a};
     }
 

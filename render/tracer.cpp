@@ -4,6 +4,7 @@
 #include "geometry/intersect.h"
 #include "geometry/statistics.h"
 #include "render/atmosphere.h"
+#include "render/camera_rays.h"
 #include "render/finish_terms.h"
 #include "render/gamma.h"
 #include "render/light_ray.h"
@@ -68,21 +69,6 @@ TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, glm::dvec3
 }
 }  // namespace
 
-Ray primaryRay(const Camera& camera, double x, double y, int width, int height) {
-    // Screen coordinates from -0.5 to 0.5, y up.
-    // POV-Ray 3.7 moves (x, y) to the pixel's centre as ((x + 0.5), (y - 0.5)) measured against
-    // height - 1: an integer (x, y) is the centre of that pixel (verified against povray 3.7.0.10:
-    // corner sampling leaves every edge off by half a pixel).
-    const double px = x + 0.5;
-    const double py = y - 0.5;
-    const double sx = px / width - 0.5;
-    const double sy = ((height - 1) - py) / height - 0.5;
-    if (camera.projection == Projection::Orthographic)
-        return {camera.location + sx * camera.right + sy * camera.up, glm::normalize(camera.direction)};
-    return {camera.location, glm::normalize(camera.direction + sx * camera.right + sy * camera.up)};
-}
-
-
 bool Tracer::Interiors::contains(const Interior* interior) const {
     return std::find(items_.data(), items_.data() + count_, interior) != items_.data() + count_;
 }
@@ -124,12 +110,7 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
     // (measured on scenes/refraction_glass.pov); the others keep the scene's order.
     std::stable_partition(drawn_.begin(), drawn_.end(), [](const Drawn& d) { return isUnbounded(d.box); });
     const Camera& camera = scene.camera;
-    cameraOrigins_ = {camera.location, camera.location};
-    if (camera.projection == Projection::Orthographic) {
-        // A tenth more than the picture on every side covers anti-aliasing's samples beyond the edge.
-        const glm::dvec3 reach = 0.6 * (glm::abs(camera.right) + glm::abs(camera.up));
-        cameraOrigins_ = {camera.location - reach, camera.location + reach};
-    }
+    cameraOrigins_ = primaryRayOrigins(camera);
     for (const Drawn& drawn : drawn_) {
         if (glm::all(glm::lessThanEqual(drawn.box.minimum, cameraOrigins_.maximum)) &&
             glm::all(glm::lessThanEqual(cameraOrigins_.minimum, drawn.box.maximum)))

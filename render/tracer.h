@@ -151,7 +151,4 @@ private:
     std::vector<const Drawn*> aroundCamera_;
 };
 
-// The ray through image position (x, y), in pixels from the top-left corner of the picture.
-Ray primaryRay(const Camera& camera, double x, double y, int width, int height);
-
 }  // namespace povtrace
