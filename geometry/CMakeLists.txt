@@ -3,6 +3,7 @@
 add_library(povtrace_geometry STATIC
   roots.cpp
   shape_hits.cpp
+  height_field_hits.cpp
   intersect.cpp
   bounds.cpp
   kd_tree.cpp

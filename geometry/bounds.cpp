@@ -1,5 +1,7 @@
 #include "geometry/bounds.h"
 
+#include "geometry/height_field_hits.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -245,9 +247,8 @@ Box3 shapeBox(const Shape& shape, const Transform& t) {
     if (const auto* s = std::get_if<Parametric>(&shape)) return transformed(containerBox(s->containedBy), t);
     if (std::holds_alternative<JuliaFractal>(shape)) return transformed({glm::dvec3(-2.0), glm::dvec3(2.0)}, t);
     if (const auto* s = std::get_if<HeightField>(&shape)) {
-        double top = 1.0;
-        if (s->grid && !s->grid->heights.empty()) top = *std::max_element(s->grid->heights.begin(), s->grid->heights.end());
-        return transformed({glm::dvec3(0.0), glm::dvec3(1.0, top, 1.0)}, t);
+        const BoundingBox box = heightFieldBox(*s);
+        return transformed({box.minimum, box.maximum}, t);
     }
     if (const auto* s = std::get_if<Text>(&shape)) {
         // Without the font's glyph outlines: one unit per character, one unit high.
