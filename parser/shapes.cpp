@@ -652,7 +652,8 @@ std::shared_ptr<const HeightGrid> Parser::loadHeightGrid(const std::string& file
         for (int column = 0; column < image.width; ++column) {
             const glm::vec4& p = image.at(column, image.height - 1 - row);
             const float height = twoBytes ? (std::round(p.r * 255.0f) * 256.0f + std::round(p.g * 255.0f)) / 65535.0f
-                                          : 0.299f * p.r + 0.587f * p.g + 0.114f * p.b;
+                                          : p.r == p.g && p.g == p.b ? p.r  // grey as stored, not re-weighted
+                                                                      : 0.299f * p.r + 0.587f * p.g + 0.114f * p.b;
             grid->heights[std::size_t(row) * image.width + column] = height;
         }
     }
