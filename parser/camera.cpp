@@ -70,7 +70,6 @@ void Parser::parseCamera() {
                     throw SceneError(where.location, "the cylinder camera's type must be 1, 2, 3 or 4");
             }
             if (item == Keyword::MeshCamera) parseMeshCamera(camera.mesh, token);
-            if (*projection == Projection::MeshCamera) notRendered(token.location, "camera " + token.text);
             continue;
         }
         switch (item) {
@@ -175,6 +174,7 @@ void Parser::parseMeshCamera(MeshCameraSetup& mesh, const Token& keyword) {
     if ((mesh.distribution == 2 || mesh.distribution == 3) && mesh.raysPerPixel != 1)
         throw SceneError(distributionAt.location, "Rays per pixel must be 1 for distribution method #2 or #3");
     mesh.maxDistance = nextIsFloat() ? parseFloat() : 0.0;
+    if (mesh.maxDistance > 0) notRendered(keyword.location, "mesh_camera max distance");
     mesh.meshes.clear();
     while (peek().is(Keyword::Mesh) || peek().is(Keyword::Mesh2))
         mesh.meshes.push_back(std::make_shared<const SceneObject>(parseObject(&Parser::parseMesh)));

@@ -1,7 +1,11 @@
 #include "render/camera_rays.h"
 
+#include "scene/scene.h"
+
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace povtrace {
@@ -127,37 +131,154 @@ std::optional<Ray> spherical(const Camera& camera, const Frame& f, double sx, do
     return Ray{f.location, rotated(latitude, f.up, radians(sx * horizontal))};
 }
 
+int faceCount(const SceneObject& object) { return int(std::get<Mesh>(object.shape).data->triangles.size()); }
+
 }  // namespace
 
-std::optional<Ray> primaryRay(const Camera& camera, double x, double y, int width, int height) {
+CameraRays::CameraRays(const Camera& camera) : camera_(camera) {
+    if (camera.projection != Projection::MeshCamera) return;
+    const MeshCameraSetup& setup = camera.mesh;
+    if (setup.distribution <= 1) raysPerSample_ = setup.raysPerPixel;
+    int total = 0;
+    for (const auto& mesh : setup.meshes) {
+        facesBefore_.push_back(total);
+        total += faceCount(*mesh);
+    }
+    facesBefore_.push_back(total);
+    if (setup.distribution != 3 || setup.meshes.empty()) return;
+    const MeshData& data = *std::get<Mesh>(setup.meshes[0]->shape).data;
+    const auto tenth = [](double t) { return std::clamp(int(t * 10), 0, 9); };
+    for (std::size_t face = 0; face < data.triangles.size(); ++face) {
+        const MeshTriangle& triangle = data.triangles[face];
+        if (triangle.uvs[0] < 0) continue;
+        glm::dvec2 low(INFINITY), high(-INFINITY);
+        for (int uv : triangle.uvs) {
+            low = glm::min(low, data.uvs[std::size_t(uv)]);
+            high = glm::max(high, data.uvs[std::size_t(uv)]);
+        }
+        for (int u = tenth(low.x); u <= tenth(high.x); ++u)
+            for (int v = tenth(low.y); v <= tenth(high.y); ++v) uvCells_[std::size_t(u * 10 + v)].push_back(int(face));
+    }
+}
+
+std::optional<Ray> CameraRays::operator()(double x, double y, int width, int height, int number) const {
+    if (camera_.projection == Projection::MeshCamera) return meshRay(x + 0.5, y - 0.5, width, height, number);
     // POV-Ray 3.7 moves (x, y) to the pixel's centre as ((x + 0.5), (y - 0.5)) measured against
     // height - 1: an integer (x, y) is the centre of that pixel (verified against povray 3.7.0.10:
     // corner sampling leaves every edge off by half a pixel). (sx, sy) run from -0.5 to 0.5, y up.
     const double sx = (x + 0.5) / width - 0.5;
     const double sy = ((height - 1) - (y - 0.5)) / height - 0.5;
-    const Frame f = frameOf(camera);
+    const Frame f = frameOf(camera_);
     std::optional<Ray> ray;
-    switch (camera.projection) {
+    switch (camera_.projection) {
     case Projection::Orthographic: ray = Ray{f.location + sx * f.right + sy * f.up, f.direction}; break;
-    case Projection::Fisheye: ray = fisheye(camera, f, sx, sy); break;
+    case Projection::Fisheye: ray = fisheye(camera_, f, sx, sy); break;
     case Projection::Omnimax: ray = omnimax(f, sx, sy); break;
     case Projection::Panoramic: ray = panoramic(f, sx, sy); break;
-    case Projection::UltraWideAngle: ray = ultraWideAngle(camera, f, sx, sy); break;
-    case Projection::Cylinder: ray = cylinder(camera, f, sx, sy); break;
-    case Projection::Spherical: ray = spherical(camera, f, sx, sy); break;
+    case Projection::UltraWideAngle: ray = ultraWideAngle(camera_, f, sx, sy); break;
+    case Projection::Cylinder: ray = cylinder(camera_, f, sx, sy); break;
+    case Projection::Spherical: ray = spherical(camera_, f, sx, sy); break;
     default: ray = Ray{f.location, f.direction + sx * f.right + sy * f.up}; break;
     }
     if (ray) ray->direction = glm::normalize(ray->direction);
     return ray;
 }
 
-BoundingBox primaryRayOrigins(const Camera& camera) {
+// The mesh camera looks out of the faces of its meshes, one face per pixel, in the pixels' order:
+// distribution 0 takes ray N from mesh N, 1 numbers the faces of all meshes in a row, 2 sets the
+// meshes side by side, and 3 finds the face whose uv coordinates cover the pixel. POV-Ray measures
+// (x, y) after moving it to the pixel's centre, kept within the picture.
+std::optional<Ray> CameraRays::meshRay(double x, double y, int width, int height, int number) const {
+    const MeshCameraSetup& setup = camera_.mesh;
+    if (setup.meshes.empty()) return std::nullopt;
+    x = std::clamp(x, 0.0, width - 1.0);
+    y = std::clamp(y, 0.0, height - 1.0);
+    const int pixel = int(y) * width + int(x);
+    switch (setup.distribution) {
+    case 0: {
+        if (number >= int(setup.meshes.size())) return std::nullopt;
+        const SceneObject& mesh = *setup.meshes[std::size_t(number)];
+        return pixel < faceCount(mesh) ? fromFace(mesh, pixel, nullptr) : std::nullopt;
+    }
+    case 1: {
+        // POV-Ray 3.7 steps each further ray on by the count of all faces, so that only the first
+        // ray of a pixel finds a face.
+        const int face = pixel + number * facesBefore_.back();
+        for (std::size_t m = 0; m < setup.meshes.size(); ++m)
+            if (face < facesBefore_[m + 1]) return fromFace(*setup.meshes[m], face - facesBefore_[m], nullptr);
+        return std::nullopt;
+    }
+    case 2: {
+        const std::size_t count = setup.meshes.size();
+        const std::size_t m = std::size_t(x / (double(width) / double(count)));
+        const SceneObject& mesh = *setup.meshes[std::min(m, count - 1)];
+        const int face = int(y) * int(unsigned(width) / unsigned(count)) + int(x);
+        return face < faceCount(mesh) ? fromFace(mesh, face, nullptr) : std::nullopt;
+    }
+    default: return uvRay((x - 0.5) / width, 1.0 - (y + 0.5) / height);
+    }
+}
+
+std::optional<Ray> CameraRays::uvRay(double u, double v) const {
+    const SceneObject& object = *camera_.mesh.meshes[0];
+    const MeshData& data = *std::get<Mesh>(object.shape).data;
+    const auto tenth = [](double t) { return std::clamp(int(t * 10), 0, 9); };
+    for (int face : uvCells_[std::size_t(tenth(u) * 10 + tenth(v))]) {
+        const MeshTriangle& triangle = data.triangles[std::size_t(face)];
+        const glm::dvec2 a = data.uvs[std::size_t(triangle.uvs[0])], b = data.uvs[std::size_t(triangle.uvs[1])],
+                         c = data.uvs[std::size_t(triangle.uvs[2])];
+        const double scale = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+        const double wa = ((b.x - u) * (c.y - v) - (c.x - u) * (b.y - v)) / scale;
+        const double wb = ((c.x - u) * (a.y - v) - (a.x - u) * (c.y - v)) / scale;
+        const double wc = ((a.x - u) * (b.y - v) - (b.x - u) * (a.y - v)) / scale;
+        if (wa < 0 || wb < 0 || wc < 0) continue;
+        const glm::dvec3 weights(wa, wb, wc);
+        return fromFace(object, face, &weights);
+    }
+    return std::nullopt;
+}
+
+// The ray out of a face: from its centroid, or from the point with barycentric `weights`, along its
+// normal (the corners' normals interpolated there when the camera is smooth), moved by the camera's
+// location z along it and reversed when the camera's direction z is negative, then placed by the
+// mesh's transformation.
+std::optional<Ray> CameraRays::fromFace(const SceneObject& object, int face, const glm::dvec3* weights) const {
+    const MeshData& data = *std::get<Mesh>(object.shape).data;
+    const MeshTriangle& triangle = data.triangles[std::size_t(face)];
+    const glm::dvec3 a = data.vertices[std::size_t(triangle.vertices[0])];
+    const glm::dvec3 b = data.vertices[std::size_t(triangle.vertices[1])];
+    const glm::dvec3 c = data.vertices[std::size_t(triangle.vertices[2])];
+    const glm::dvec3 flat = glm::cross(c - a, b - a);
+    if (glm::dot(flat, flat) == 0) return std::nullopt;
+    Ray ray{(a + b + c) / 3.0, glm::normalize(flat)};
+    if (weights) {
+        ray.origin = weights->x * a + weights->y * b + weights->z * c;
+        if (camera_.mesh.smooth && triangle.smooth()) {
+            ray.direction = weights->x * data.normals[std::size_t(triangle.normals[0])] +
+                            weights->y * data.normals[std::size_t(triangle.normals[1])] +
+                            weights->z * data.normals[std::size_t(triangle.normals[2])];
+        }
+    }
+    ray.origin += camera_.location.z * ray.direction;
+    if (camera_.direction.z < -kEpsilon) ray.direction = -ray.direction;
+    if (!object.transform.isIdentity()) {
+        ray.origin = object.transform.point(ray.origin);
+        ray.direction = object.transform.normal(ray.direction);
+    }
+    if (glm::dot(ray.direction, ray.direction) == 0) return std::nullopt;
+    ray.direction = glm::normalize(ray.direction);
+    return ray;
+}
+
+BoundingBox CameraRays::origins() const {
+    if (camera_.projection == Projection::MeshCamera) return {glm::dvec3(-INFINITY), glm::dvec3(INFINITY)};
     // A tenth more than the picture on every side covers anti-aliasing's samples beyond the edge.
     glm::dvec3 reach{0.0};
-    if (camera.projection == Projection::Orthographic) reach = 0.6 * (glm::abs(camera.right) + glm::abs(camera.up));
-    if (camera.projection == Projection::Cylinder && camera.cylinderType == 3) reach = 0.6 * glm::abs(camera.up);
-    if (camera.projection == Projection::Cylinder && camera.cylinderType == 4) reach = 0.6 * glm::abs(camera.right);
-    return {camera.location - reach, camera.location + reach};
+    const Camera& c = camera_;
+    if (c.projection == Projection::Orthographic) reach = 0.6 * (glm::abs(c.right) + glm::abs(c.up));
+    if (c.projection == Projection::Cylinder && c.cylinderType == 3) reach = 0.6 * glm::abs(c.up);
+    if (c.projection == Projection::Cylinder && c.cylinderType == 4) reach = 0.6 * glm::abs(c.right);
+    return {c.location - reach, c.location + reach};
 }
 
 }  // namespace povtrace

@@ -1,21 +1,44 @@
 #pragma once
-// Primary rays: where each projection of POV-Ray 3.7 sends the ray through a point of the picture.
+// Primary rays: where each projection of POV-Ray 3.7 sends the rays through a point of the picture.
 
 #include "geometry/bounds.h"
 #include "geometry/ray.h"
 #include "scene/camera.h"
 
+#include <array>
 #include <optional>
+#include <vector>
 
 namespace povtrace {
 
-// The ray through image position (x, y), in pixels from the top-left corner of the picture, or none
-// where the projection sees nothing (outside a fisheye's circle): POV-Ray leaves such pixels
-// transparent black.
-std::optional<Ray> primaryRay(const Camera& camera, double x, double y, int width, int height);
+class CameraRays {
+public:
+    explicit CameraRays(const Camera& camera);
 
-// A box around every origin primaryRay gives: the camera's location, or the strip or rectangle the
-// orthographic and the cylinder 3 and 4 projections spread their origins over.
-BoundingBox primaryRayOrigins(const Camera& camera);
+    // How many rays each sample traces and averages: a mesh camera's rays per pixel, else one.
+    int raysPerSample() const { return raysPerSample_; }
+
+    // Ray `number` through image position (x, y), in pixels from the top-left corner of the picture,
+    // or none where the projection sees nothing (outside a fisheye's circle, beyond a mesh camera's
+    // faces). A sample none of whose rays is traced stays transparent black, as in POV-Ray.
+    std::optional<Ray> operator()(double x, double y, int width, int height, int number = 0) const;
+
+    // A box around every origin these rays have: the camera's location, the strip or rectangle the
+    // orthographic and the cylinder 3 and 4 projections spread their origins over, or everywhere for
+    // a mesh camera.
+    BoundingBox origins() const;
+
+private:
+    std::optional<Ray> meshRay(double x, double y, int width, int height, int number) const;
+    std::optional<Ray> fromFace(const SceneObject& mesh, int face, const glm::dvec3* point) const;
+    std::optional<Ray> uvRay(double u, double v) const;
+
+    const Camera& camera_;
+    int raysPerSample_ = 1;
+    // Mesh camera: the faces before each mesh (a running count), and for distribution 3 the faces
+    // whose uv box meets each tenth of u by each tenth of v, in face order.
+    std::vector<int> facesBefore_;
+    std::array<std::vector<int>, 100> uvCells_;
+};
 
 }  // namespace povtrace

@@ -68,7 +68,8 @@ private:
 class BlockRenderer {
 public:
     BlockRenderer(const Scene& scene, const RenderSettings& settings, GammaPolicy gamma)
-        : scene_(scene), tracer_(scene, settings.outputAlpha), settings_(settings), gamma_(gamma) {}
+        : scene_(scene), tracer_(scene, settings.outputAlpha), cameraRays_(scene.camera), settings_(settings),
+          gamma_(gamma) {}
 
     // Renders `block` into `out` (working-space samples, one per pixel of the picture).
     void render(const Block& block, std::vector<Sample>& out) const {
@@ -83,9 +84,17 @@ public:
 private:
     // POV-Ray's pixel coordinates: an integer (x, y) is the centre of that pixel.
     Sample trace(double x, double y) const {
-        const std::optional<Ray> ray = primaryRay(scene_.camera, x, y, settings_.width, settings_.height);
-        if (!ray) return {0.0, 0.0, 0.0, 0.0};
-        const glm::dvec4 c = tracer_.trace(*ray);
+        // The traced rays' colours and transparencies are averaged; none traced is transparent black.
+        glm::dvec4 sum(0.0);
+        int traced = 0;
+        for (int number = 0; number < cameraRays_.raysPerSample(); ++number) {
+            const std::optional<Ray> ray = cameraRays_(x, y, settings_.width, settings_.height, number);
+            if (!ray) continue;
+            sum += tracer_.trace(*ray);
+            ++traced;
+        }
+        if (traced == 0) return {0.0, 0.0, 0.0, 0.0};
+        const glm::dvec4 c = sum / double(traced);
         return {c.r, c.g, c.b, 1.0 - c.a};
     }
 
@@ -240,6 +249,7 @@ private:
 
     const Scene& scene_;
     Tracer tracer_;
+    CameraRays cameraRays_;
     const RenderSettings& settings_;
     GammaPolicy gamma_;
 };

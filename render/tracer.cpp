@@ -110,7 +110,7 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
     // (measured on scenes/refraction_glass.pov); the others keep the scene's order.
     std::stable_partition(drawn_.begin(), drawn_.end(), [](const Drawn& d) { return isUnbounded(d.box); });
     const Camera& camera = scene.camera;
-    cameraOrigins_ = primaryRayOrigins(camera);
+    cameraOrigins_ = CameraRays(camera).origins();
     for (const Drawn& drawn : drawn_) {
         if (glm::all(glm::lessThanEqual(drawn.box.minimum, cameraOrigins_.maximum)) &&
             glm::all(glm::lessThanEqual(cameraOrigins_.minimum, drawn.box.maximum)))
