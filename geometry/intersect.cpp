@@ -61,6 +61,21 @@ bool csgKeeps(const Csg& csg, CsgKind kind, std::size_t skip, const glm::dvec3& 
 
 void hitsOf(const SceneObject& object, const Ray& ray, double lo, double hi, bool inverted, std::vector<SurfaceHit>& hits);
 
+// Whether the object's inside changes only where a ray crosses one of the surfaces hitsOf finds: a
+// closed solid, or CSG of them, neither clipped nor bounded. (An open cylinder, a disc or a clip
+// lets a ray pass from outside to inside with no hit.)
+bool insideChangesOnlyAtHits(const SceneObject& object) {
+    if (!object.clippedBy.empty() || !object.boundedBy.empty()) return false;
+    const Shape& shape = object.shape;
+    if (const auto* csg = std::get_if<Csg>(&shape))
+        return std::all_of(csg->children.begin(), csg->children.end(), insideChangesOnlyAtHits);
+    if (const auto* cylinder = std::get_if<Cylinder>(&shape)) return !cylinder->open;
+    if (const auto* cone = std::get_if<Cone>(&shape)) return !cone->open;
+    return std::holds_alternative<Sphere>(shape) || std::holds_alternative<Box>(shape) ||
+           std::holds_alternative<Plane>(shape) || std::holds_alternative<Torus>(shape) ||
+           std::holds_alternative<Quadric>(shape);
+}
+
 // The hits in the object's own space, normals there too. `inverted`: the object lies inside an odd or
 // even number of inversions, at least one (subtracted by a difference, or given `inverse`). POV-Ray
 // turns an inverted union into the intersection of its inverted children (De Morgan), which keeps a
@@ -79,10 +94,20 @@ void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, 
         return;
     }
     const CsgKind kind = csg->kind == CsgKind::Union && inverted ? CsgKind::Merge : csg->kind;
+    const std::size_t start = hits.size();
     for (std::size_t i = 0; i < csg->children.size(); ++i) {
+        const SceneObject& child = csg->children[i];
         const bool subtracted = csg->kind == CsgKind::Difference && i > 0;
         const std::size_t first = hits.size();
-        hitsOf(csg->children[i], ray, lo, hi, inverted || subtracted, hits);
+        hitsOf(child, ray, lo, hi, inverted || subtracted, hits);
+        // An intersection lies within every child and a difference within its first: a ray that
+        // crosses no surface of such a child and starts outside it meets nothing of the CSG, and the
+        // other children need no testing. (POV-Ray tests them all; the hits kept are the same.)
+        const bool within = kind == CsgKind::Intersection || (kind == CsgKind::Difference && i == 0);
+        if (within && hits.size() == first && insideChangesOnlyAtHits(child) && !inside(child, ray.at(lo))) {
+            hits.resize(start);
+            return;
+        }
         std::size_t kept = first;
         for (std::size_t j = first; j < hits.size(); ++j) {
             SurfaceHit& hit = hits[j];
