@@ -2,6 +2,12 @@
 # inside(), min_extent() and max_extent(); the renderer for drawing.
 add_library(povtrace_geometry STATIC
   roots.cpp
+  polynomial_solver.cpp
+  spline_segment.cpp
+  revolution_shell.cpp
+  lathe.cpp
+  sor.cpp
+  prism.cpp
   shape_hits.cpp
   intersect.cpp
   bounds.cpp

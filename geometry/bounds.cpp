@@ -1,5 +1,9 @@
 #include "geometry/bounds.h"
 
+#include "geometry/lathe.h"
+#include "geometry/prism.h"
+#include "geometry/sor.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -99,21 +103,9 @@ Box3 containerBox(const Container& c) {
     return {glm::min(c.corner1, c.corner2), glm::max(c.corner1, c.corner2)};
 }
 
-Box3 outlineBox(const std::vector<glm::dvec2>& points, double y1, double y2) {
-    Box3 box;
-    for (const glm::dvec2& p : points) {
-        box.include(glm::dvec3(p.x, y1, p.y));
-        box.include(glm::dvec3(p.x, y2, p.y));
-    }
-    return box;
-}
-
-// A body of revolution about y: radius up to the largest |x| of `points`, heights from `first` to `last`.
-Box3 revolutionBox(const std::vector<glm::dvec2>& points, std::size_t first, std::size_t last) {
-    double radius = 0, ylo = INFINITY, yhi = -INFINITY;
-    for (const glm::dvec2& p : points) radius = std::max(radius, std::abs(p.x));
-    for (std::size_t i = first; i <= last && i < points.size(); ++i) ylo = std::min(ylo, points[i].y), yhi = std::max(yhi, points[i].y);
-    return {glm::dvec3(-radius, ylo, -radius), glm::dvec3(radius, yhi, radius)};
+// A body of revolution about y, as POV-Ray boxes it.
+Box3 revolutionBox(const RevolutionExtent& e) {
+    return {glm::dvec3(-e.radius, e.low, -e.radius), glm::dvec3(e.radius, e.high, e.radius)};
 }
 
 Box3 shapeBox(const Shape& shape, const Transform& t);
@@ -214,14 +206,11 @@ Box3 shapeBox(const Shape& shape, const Transform& t) {
         return transformed({center - half, center + half}, t);
     }
     if (const auto* s = std::get_if<Prism>(&shape)) {
-        if (!s->conicSweep) return transformed(outlineBox(s->points, s->height1, s->height2), t);
-        Box3 box;
-        for (const double h : {s->height1, s->height2})
-            for (const glm::dvec2& p : s->points) box.include(glm::dvec3(p.x * h, h, p.y * h));
-        return transformed(box, t);
+        const PrismExtent e = prismExtent(*s);
+        return transformed({e.low, e.high}, t);
     }
-    if (const auto* s = std::get_if<Lathe>(&shape)) return transformed(revolutionBox(s->points, 0, s->points.size() - 1), t);
-    if (const auto* s = std::get_if<Sor>(&shape)) return transformed(revolutionBox(s->points, 1, s->points.size() - 2), t);
+    if (const auto* s = std::get_if<Lathe>(&shape)) return transformed(revolutionBox(latheExtent(*s)), t);
+    if (const auto* s = std::get_if<Sor>(&shape)) return transformed(revolutionBox(sorExtent(*s)), t);
     if (std::holds_alternative<Superellipsoid>(shape)) return transformed({glm::dvec3(-1.0001), glm::dvec3(1.0001)}, t);
     if (const auto* s = std::get_if<Blob>(&shape)) {
         Box3 box;

@@ -1,7 +1,10 @@
 #include "geometry/shape_hits.h"
 
-#include "geometry/roots.h"
 #include "geometry/kd_tree.h"
+#include "geometry/lathe.h"
+#include "geometry/prism.h"
+#include "geometry/roots.h"
+#include "geometry/sor.h"
 #include "geometry/statistics.h"
 
 #include <glm/geometric.hpp>
@@ -368,7 +371,8 @@ bool hasSurface(const Shape& shape) {
            std::holds_alternative<Cone>(shape) || std::holds_alternative<Disc>(shape) ||
            std::holds_alternative<Torus>(shape) || std::holds_alternative<Triangle>(shape) ||
            std::holds_alternative<SmoothTriangle>(shape) || std::holds_alternative<Polygon>(shape) ||
-           std::holds_alternative<Quadric>(shape) || std::holds_alternative<Mesh>(shape);
+           std::holds_alternative<Quadric>(shape) || std::holds_alternative<Mesh>(shape) ||
+           std::holds_alternative<Lathe>(shape) || std::holds_alternative<Sor>(shape) || std::holds_alternative<Prism>(shape);
 }
 
 namespace {
@@ -395,6 +399,9 @@ struct HitsOf {
     void operator()(const Polygon& s) const { polygonHits(s, ray, lo, hi, hits); }
     void operator()(const Quadric& s) const { quadricHits(s, ray, lo, hi, hits); }
     void operator()(const Mesh& s) const { meshHits(s, ray, lo, hi, hits); }
+    void operator()(const Lathe& s) const { latheHits(s, ray, lo, hi, hits); }
+    void operator()(const Sor& s) const { sorHits(s, ray, lo, hi, hits); }
+    void operator()(const Prism& s) const { prismHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -444,6 +451,9 @@ struct InsideOf {
     bool operator()(const Torus& s) const { return torusInside(s, p); }
     bool operator()(const Quadric& s) const { return quadricValue(s, p) < 0; }
     bool operator()(const Mesh& s) const { return meshInside(s, p); }
+    bool operator()(const Lathe& s) const { return latheInside(s, p); }
+    bool operator()(const Sor& s) const { return sorInside(s, p); }
+    bool operator()(const Prism& s) const { return prismInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };

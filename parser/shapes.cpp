@@ -8,6 +8,7 @@
 #include "parser/parser.h"
 
 #include "geometry/shape_hits.h"
+#include "geometry/spline_segment.h"
 #include "image/image_io.h"
 
 #include <glm/geometric.hpp>
@@ -356,6 +357,53 @@ bool acceptSpline(OutlineSpline& choice, Keyword keyword) {
     }
 }
 
+// POV-Ray's walk over a linear, quadratic or cubic prism's points: each loop ends on the point it
+// began with (the first, or the second for the splines with a guide point), and the next loop begins
+// after the points that close it. Whether the last piece looked at closed a loop, and where the
+// last loop began.
+struct LoopWalk {
+    bool closed = false;
+    glm::dvec2 start{0.0};
+};
+
+LoopWalk walkLoops(const Prism& prism) {
+    const auto& p = prism.points;
+    const std::size_t skip = prism.spline == OutlineSpline::Linear ? 1 : prism.spline == OutlineSpline::Quadratic ? 2 : 3;
+    std::size_t i = prism.spline == OutlineSpline::Linear ? 1 : 2;
+    LoopWalk walk{false, p[i - 1]};
+    for (; i < p.size(); ++i) {
+        walk.closed = false;
+        if (std::abs(walk.start.x - p[i].x) < kEpsilon && std::abs(walk.start.y - p[i].y) < kEpsilon) {
+            i += skip;
+            if (i < p.size()) walk.start = p[i];
+            walk.closed = true;
+        }
+    }
+    return walk;
+}
+
+bool samePoint(const glm::dvec2& a, const glm::dvec2& b) {
+    return std::abs(a.x - b.x) <= kEpsilon && std::abs(a.y - b.y) <= kEpsilon;
+}
+
+// A Bezier outline closes when each run of pieces that follow on from one another ends where it began.
+bool bezierCloses(const std::vector<glm::dvec2>& p) {
+    if (p.empty()) return true;
+    std::size_t loopStart = 0;
+    for (std::size_t i = 4; i < p.size(); i += 4) {
+        if (samePoint(p[i], p[i - 1])) continue;
+        if (!samePoint(p[i - 1], p[loopStart])) return false;
+        loopStart = i;
+    }
+    return samePoint(p.back(), p[loopStart]);
+}
+
+bool outlineCloses(const Prism& prism) {
+    return prism.spline == OutlineSpline::Bezier ? bezierCloses(prism.points) : walkLoops(prism).closed;
+}
+
+glm::dvec2 lastLoopStart(const Prism& prism) { return walkLoops(prism).start; }
+
 }  // namespace
 
 // prism { [SPLINE] [SWEEP] HEIGHT1, HEIGHT2, N, <POINT>... [open] }
@@ -393,18 +441,20 @@ Shape Parser::parsePrism() {
     }
     if (prism.spline == OutlineSpline::Bezier && count % 4 != 0)
         throw SceneError(keyword.location, "Prism with Bezier splines must have four points per segment.");
-    if (prism.spline == OutlineSpline::Linear && prism.points.front() != prism.points.back()) {
-        // Each closed loop ends where it began; a last loop left open is closed, as POV-Ray does.
-        std::size_t start = 0;
-        for (std::size_t i = 1; i < prism.points.size(); ++i) {
-            if (prism.points[i] == prism.points[start]) start = i + 1;
-        }
-        if (start < prism.points.size()) {
+    if (prism.height1 > prism.height2) std::swap(prism.height1, prism.height2);
+    prism.open = accept(Keyword::Open);
+    if (!outlineCloses(prism)) {
+        if (prism.spline == OutlineSpline::Linear) {
             warn(keyword.location, "Linear prism not closed. Closing it.");
-            prism.points.push_back(prism.points[start]);
+            prism.points.push_back(lastLoopStart(prism));
+        } else {
+            warn(keyword.location, "Prism not closed. Ignoring it.");
+            prism.unclosed = true;
         }
     }
-    prism.open = accept(Keyword::Open);
+    PrismOutline outline(prism);
+    for (SplineSegment segment; outline.next(segment);) {}
+    if (outline.ranOut()) throw SceneError(keyword.location, "Too few points in prism.");
     return prism;
 }
 

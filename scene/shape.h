@@ -90,7 +90,8 @@ struct Polygon {
 // The spline kinds of prism and lathe. Their meaning of the point list follows the manual.
 enum class OutlineSpline { Linear, Quadratic, Cubic, Bezier };
 
-// An extruded outline in the x-z plane (points are <x, z>), from height1 to height2 along y.
+// An extruded outline in the x-z plane (points are <x, z>), from height1 to height2 along y
+// (height1 <= height2: the parser swaps them, as POV-Ray does).
 struct Prism {
     OutlineSpline spline = OutlineSpline::Linear;
     bool conicSweep = false;  // conic_sweep: scaled toward the origin; linear_sweep otherwise
@@ -99,6 +100,9 @@ struct Prism {
     std::vector<glm::dvec2> points;
     bool open = false;
     bool sturm = false;
+    // A quadratic, cubic or Bezier outline that does not close: POV-Ray ignores the prism (no
+    // hits), though inside() still answers.
+    bool unclosed = false;
 };
 
 // A curve of <radius, y> points turned about the y axis.
