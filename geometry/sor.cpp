@@ -97,9 +97,7 @@ void sorHits(const Sor& sor, const Ray& ray, double lo, double hi, std::vector<L
     const double length = glm::length(ray.direction);
     if (count == 0 || length == 0) return;
     const glm::dvec3 p = ray.origin, d = ray.direction / length;
-    auto keep = [&](double t, const glm::dvec3& normal) {
-        if (t > kDepthTolerance && t < kMaxDistance && t > lo && t < hi) hits.push_back({t, normal});
-    };
+    auto acceptable = [&](double t) { return t > kDepthTolerance && t < kMaxDistance && t > lo && t < hi; };
     if (!sor.open && std::abs(d.y) > kEpsilon) {
         // The caps: discs at the first and last pieces' ends, too small ones left out.
         const SorPiece first = piece(sor, 0), last = piece(sor, count - 1);
@@ -112,7 +110,7 @@ void sorHits(const Sor& sor, const Ray& ray, double lo, double hi, std::vector<L
             if (cap.radiusSquared <= kDepthTolerance) continue;
             const double k = (cap.height - p.y) / d.y;
             const double u = p.x + k * d.x, v = p.z + k * d.z;
-            if (u * u + v * v <= cap.radiusSquared) keep(k / length, cap.normal);
+            if (u * u + v * v <= cap.radiusSquared && acceptable(k / length)) hits.push_back({k / length, cap.normal});
         }
     }
     const double across = d.x * d.x + d.z * d.z;
@@ -128,7 +126,7 @@ void sorHits(const Sor& sor, const Ray& ray, double lo, double hi, std::vector<L
             const double h = p.y + roots[n] * d.y;
             if (h < s.low || h > s.high) continue;
             const double t = roots[n] / length;
-            if (t > kDepthTolerance && t < kMaxDistance && t > lo && t < hi) hits.push_back({t, curveNormal(s, ray.at(t))});
+            if (acceptable(t)) hits.push_back({t, curveNormal(s, ray.at(t))});
         }
     }
 }
