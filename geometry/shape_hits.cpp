@@ -1,7 +1,6 @@
 #include "geometry/shape_hits.h"
 
 #include "geometry/height_field_hits.h"
-#include "geometry/roots.h"
 #include "geometry/kd_tree.h"
 #include "geometry/lathe.h"
 #include "geometry/prism.h"
