@@ -1,5 +1,7 @@
 #include "texture/image_lookup.h"
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 
 namespace povtrace {
@@ -106,12 +108,58 @@ Color sample(const ImageMap& image, double x, double y, const LookupSettings& se
     return sum;
 }
 
+// The angle of (x, z) from the x axis about y, as a fraction of a turn in [0, 1).
+double turnAboutY(double x, double z, double length) {
+    if (z == 0.0) return x > 0 ? 0.0 : 0.5;
+    const double theta = std::acos(x / length);
+    return (z < 0.0 ? 2 * M_PI - theta : theta) / (2 * M_PI);
+}
+
+// Where a point falls on the picture, in pixels before wrapping, for each map_type: planar (0) takes
+// x and y, spherical (1) longitude and latitude, cylindrical (2) the angle about y and the height,
+// torus (5, major radius 1) the angles about y and about the tube. Nothing where the mapping has no
+// value (the centre of a sphere, the axis of a cylinder, outside a `once` image).
+std::optional<glm::dvec2> mapped(const ImageMap& image, const glm::dvec3& p, double width, double height) {
+    switch (image.mapType) {
+    case 1: {
+        const double length = glm::length(p);
+        if (length == 0.0) return std::nullopt;
+        const glm::dvec3 d = p / length;
+        const double around = std::sqrt(d.x * d.x + d.z * d.z);
+        const double u = around == 0.0 ? 0.0 : turnAboutY(d.x, d.z, around);
+        return glm::dvec2(u * width, (0.5 + std::asin(d.y) / M_PI) * height);
+    }
+    case 2: {
+        if (image.once && (p.y < 0.0 || p.y > 1.0)) return std::nullopt;
+        const double v = std::fmod(p.y * height, height);
+        const double length = glm::length(p);
+        if (length == 0.0) return std::nullopt;
+        const double x = p.x / length, z = p.z / length;
+        const double around = std::sqrt(x * x + z * z);
+        if (around == 0.0) return std::nullopt;
+        return glm::dvec2(turnAboutY(x, z, around) * width, v);
+    }
+    case 5: {
+        constexpr double kMajorRadius = 1.0;
+        const double around = std::sqrt(p.x * p.x + p.z * p.z);
+        if (around == 0.0) return std::nullopt;
+        const double theta = -turnAboutY(p.x, p.z, around);
+        const double x = around - kMajorRadius;
+        double phi = std::acos(-x / std::sqrt(x * x + p.y * p.y));
+        if (p.y > 0.0) phi = 2 * M_PI - phi;
+        return glm::dvec2(-theta * width, phi / (2 * M_PI) * height);
+    }
+    default:
+        if (image.once && (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0)) return std::nullopt;
+        return glm::dvec2(std::fmod(p.x * width, width), std::fmod(p.y * height, height));
+    }
+}
+
 }  // namespace
 
 std::string unevaluatedPart(const ImageMap& image) {
     if (image.fromFunction) return "function images";
     if (!image.picture || image.picture->width == 0 || image.picture->height == 0) return "unreadable images";
-    if (image.mapType != 0) return "image map_type " + std::to_string(image.mapType);
     if (image.repeat || image.offset) return "image repeat and offset";
     if (image.use != ImageMap::Use::Color || !image.filterIndex.empty() || !image.transmitIndex.empty())
         return "image palettes";
@@ -121,9 +169,10 @@ std::string unevaluatedPart(const ImageMap& image) {
 std::optional<Color> imageColor(const ImageMap& image, const glm::dvec3& point, const LookupSettings& settings) {
     const double width = image.picture->width, height = image.picture->height;
     // x runs across the picture, y up it: its bottom row sits at y = 0.
-    if (image.once && (point.x < 0.0 || point.x > 1.0 || point.y < 0.0 || point.y > 1.0)) return std::nullopt;
-    double x = std::fmod(point.x * width, width) + kEpsilon;
-    double y = std::fmod(point.y * height, height) + kEpsilon;
+    const std::optional<glm::dvec2> at = mapped(image, point, width, height);
+    if (!at) return std::nullopt;
+    double x = at->x + kEpsilon;
+    double y = at->y + kEpsilon;
     const double xx = x / width, yy = y / height;
     if (image.once && (xx > 1.0 || yy > 1.0 || xx < 0.0 || yy < 0.0)) return std::nullopt;
     x -= double(int(xx)) * width;

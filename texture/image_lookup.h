@@ -1,7 +1,7 @@
 #pragma once
-// Looking a picture up as POV-Ray 3.7's image_map does: the point's x and y across the picture (planar
-// mapping, map_type 0), repeating unless `once`, the nearest pixel or an interpolation of four (or
-// sixteen), and the file's values decoded for the scene's gamma.
+// Looking a picture up as POV-Ray 3.7's image_map does: the point projected onto the picture by its
+// map_type (planar, spherical, cylindrical, torus), repeating unless `once`, the nearest pixel or an
+// interpolation of four (or sixteen), and the file's values decoded for the scene's gamma.
 
 #include "scene/color.h"
 #include "scene/image_map.h"
