@@ -23,6 +23,36 @@ TEST(NormalPerturbation, SlopeOfALinearPatternTiltsAgainstItsGradient) {
     EXPECT_NEAR(bent.z, expected.z, 1e-7);
 }
 
+// A 5 x 5 grey picture whose value rises by `step` per column, as bump_map's heights.
+Normal bumpMapOfRamp(double step) {
+    auto picture = std::make_shared<Image>(5, 5);
+    for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 5; ++x) picture->at(x, y) = glm::vec4(glm::vec3(float(0.2 + step * x)), 1);
+    Normal normal;
+    normal.pattern = makePattern(PatternKind::BumpMap);
+    normal.pattern.image.fileType = "ppm";  // linear: the values are the heights
+    normal.pattern.image.picture = picture;
+    normal.amount = 2.0;
+    return normal;
+}
+
+TEST(NormalPerturbation, BumpMapOfAFlatPictureLeavesTheNormal) {
+    const glm::dvec3 bent = perturbedNormal(bumpMapOfRamp(0.0), {0.5, 0.5, 0}, {0, 0, -1}, LookupSettings{});
+    EXPECT_NEAR(bent.x, 0.0, 1e-12);
+    EXPECT_NEAR(bent.y, 0.0, 1e-12);
+    EXPECT_NEAR(bent.z, -1.0, 1e-12);
+}
+
+TEST(NormalPerturbation, BumpMapTiltsAgainstTheRiseAcrossThePicture) {
+    // Heights 2 * 0.1 apart per pixel: the triangle (-1, h - 0.2, 1), (0, h, 0), (1, h + 0.2, 1) has
+    // the normal (-0.2, 1, 0) normalised, in the frame (x, n, x cross n) of the surface normal n = -z.
+    const glm::dvec3 bent = perturbedNormal(bumpMapOfRamp(0.1), {0.5, 0.5, 0}, {0, 0, -1}, LookupSettings{});
+    const glm::dvec3 expected = glm::normalize(glm::dvec3(-0.2, 0, -1));
+    EXPECT_NEAR(bent.x, expected.x, 1e-6);
+    EXPECT_NEAR(bent.y, expected.y, 1e-6);
+    EXPECT_NEAR(bent.z, expected.z, 1e-6);
+}
+
 TEST(NormalPerturbation, NoBumpsLeaveTheNormal) {
     Normal normal;
     normal.pattern = makePattern(PatternKind::Bumps);

@@ -166,7 +166,7 @@ std::string unevaluatedPart(const ImageMap& image) {
     return {};
 }
 
-std::optional<Color> imageColor(const ImageMap& image, const glm::dvec3& point, const LookupSettings& settings) {
+std::optional<glm::dvec2> imagePosition(const ImageMap& image, const glm::dvec3& point) {
     const double width = image.picture->width, height = image.picture->height;
     // x runs across the picture, y up it: its bottom row sits at y = 0.
     const std::optional<glm::dvec2> at = mapped(image, point, width, height);
@@ -182,7 +182,17 @@ std::optional<Color> imageColor(const ImageMap& image, const glm::dvec3& point, 
     else if (x >= width) x -= width;
     if (y < 0.0) y += height;
     else if (y >= height) y -= height;
+    return glm::dvec2(x, y);
+}
+
+Color imageSample(const ImageMap& image, double x, double y, const LookupSettings& settings) {
     return sample(image, x, y, settings);
+}
+
+std::optional<Color> imageColor(const ImageMap& image, const glm::dvec3& point, const LookupSettings& settings) {
+    const std::optional<glm::dvec2> at = imagePosition(image, point);
+    if (!at) return std::nullopt;
+    return sample(image, at->x, at->y, settings);
 }
 
 }  // namespace povtrace

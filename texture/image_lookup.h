@@ -7,6 +7,7 @@
 #include "scene/image_map.h"
 #include "texture/lookup_settings.h"
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <optional>
@@ -16,6 +17,13 @@ namespace povtrace {
 
 // Empty if the image can be looked up; otherwise what of it cannot.
 std::string unevaluatedPart(const ImageMap& image);
+
+// Where a point in the pattern's space falls on the picture, in pixels from its top-left corner,
+// wrapped onto it; nullopt outside a `once` image or where the projection has no value.
+std::optional<glm::dvec2> imagePosition(const ImageMap& image, const glm::dvec3& point);
+
+// The picture's colour at a position imagePosition gives, interpolated as the image says.
+Color imageSample(const ImageMap& image, double x, double y, const LookupSettings& settings);
 
 // The colour at a point in the pattern's space; nullopt outside a `once` image, where POV-Ray's
 // image_map is clear.

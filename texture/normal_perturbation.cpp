@@ -2,6 +2,7 @@
 
 #include "scene/noise.h"
 #include "texture/blend_search.h"
+#include "texture/image_lookup.h"
 #include "texture/pattern_value.h"
 
 #include <glm/geometric.hpp>
@@ -13,6 +14,8 @@ namespace povtrace {
 
 namespace {
 
+constexpr double kNormalEpsilon = 1e-10;  // POV-Ray's EPSILON
+
 // The tetrahedron POV-Ray samples a pattern's slope on.
 constexpr glm::dvec3 kPyramid[4] = {{0.942809041, -0.333333333, 0.0},
                                     {-0.471404521, -0.333333333, 0.816496581},
@@ -20,7 +23,8 @@ constexpr glm::dvec3 kPyramid[4] = {{0.942809041, -0.333333333, 0.0},
                                     {0.0, 1.0, 0.0}};
 
 bool hasOwnNormalFunction(PatternKind kind) {
-    return kind == PatternKind::Bumps || kind == PatternKind::Dents || kind == PatternKind::Wrinkles;
+    return kind == PatternKind::Bumps || kind == PatternKind::Dents || kind == PatternKind::Wrinkles ||
+           kind == PatternKind::BumpMap;
 }
 
 // Normals go into a pattern's space by the transposed matrix of each transformation, newest first,
@@ -61,6 +65,37 @@ glm::dvec3 wrinkles(const glm::dvec3& p) {
     return sum;
 }
 
+// bump_map: the picture's grey levels as heights. The pixel at the point and the two diagonally below
+// it, one to each side, span a small triangle whose normal tilts the surface's, in a frame whose
+// second axis is the surface normal and whose first lies across it and the y axis.
+glm::dvec3 bumpMapped(const Normal& normal, const glm::dvec3& local, const glm::dvec3& n, const LookupSettings& settings) {
+    const ImageMap& image = normal.pattern.image;
+    if (!image.picture || image.picture->width == 0) return n;
+    const std::optional<glm::dvec2> at = imagePosition(image, local);
+    if (!at) return n;
+    const double width = image.picture->width, height = image.picture->height;
+    const auto wrapped = [](double v, double size) { return v < 0.0 ? v + size : v >= size ? v - size : v; };
+    const auto elevation = [&](double x, double y) {
+        const Color c = imageSample(image, x, y, settings);
+        return normal.amount * (0.297 * c.rgb.r + 0.589 * c.rgb.g + 0.114 * c.rgb.b);
+    };
+    const double x = at->x, y = wrapped(at->y + 1.0, height);
+    const glm::dvec3 centre(0, elevation(x, at->y), 0);
+    const glm::dvec3 left(-1, elevation(wrapped(x - 1.0, width), y), 1);
+    const glm::dvec3 right(1, elevation(wrapped(x + 1.0, width), y), 1);
+    const glm::dvec3 bump = glm::normalize(glm::cross(right - left, centre - left));
+    glm::dvec3 up = n, across = glm::cross(n, glm::dvec3(0, 1, 0));
+    double length = glm::length(across);
+    if (length < kNormalEpsilon) {
+        up = glm::dvec3(0, std::abs(n.y - 1.0) < kNormalEpsilon ? 1.0 : -1.0, 0);
+        across = glm::dvec3(1, 0, 0);
+        length = 1.0;
+    }
+    across /= length;
+    const glm::dvec3 depth = glm::normalize(glm::cross(across, up));
+    return across * bump.x + up * bump.y - depth * bump.z;
+}
+
 // The bent normal, in the pattern's space.
 glm::dvec3 bend(const Normal& normal, const glm::dvec3& local, glm::dvec3 n, const LookupSettings& settings) {
     const Pattern& pattern = normal.pattern;
@@ -71,6 +106,7 @@ glm::dvec3 bend(const Normal& normal, const glm::dvec3& local, glm::dvec3 n, con
         return n + (depth * depth * depth * normal.amount) * dnoise(local);
     }
     case PatternKind::Wrinkles: return n + normal.amount * wrinkles(local);
+    case PatternKind::BumpMap: return bumpMapped(normal, local, n, settings);
     default: break;
     }
     const double amount = normal.amount * -5.0 * (0.02 / normal.accuracy);
