@@ -1,12 +1,13 @@
 #pragma once
-// Looking a picture up as POV-Ray 3.7's image_map does: the point's x and y across the picture (planar
-// mapping, map_type 0), repeating unless `once`, the nearest pixel or an interpolation of four (or
-// sixteen), and the file's values decoded for the scene's gamma.
+// Looking a picture up as POV-Ray 3.7's image_map does: the point projected onto the picture by its
+// map_type (planar, spherical, cylindrical, torus), repeating unless `once`, the nearest pixel or an
+// interpolation of four (or sixteen), and the file's values decoded for the scene's gamma.
 
 #include "scene/color.h"
 #include "scene/image_map.h"
 #include "texture/lookup_settings.h"
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <optional>
@@ -16,6 +17,13 @@ namespace povtrace {
 
 // Empty if the image can be looked up; otherwise what of it cannot.
 std::string unevaluatedPart(const ImageMap& image);
+
+// Where a point in the pattern's space falls on the picture, in pixels from its top-left corner,
+// wrapped onto it; nullopt outside a `once` image or where the projection has no value.
+std::optional<glm::dvec2> imagePosition(const ImageMap& image, const glm::dvec3& point);
+
+// The picture's colour at a position imagePosition gives, interpolated as the image says.
+Color imageSample(const ImageMap& image, double x, double y, const LookupSettings& settings);
 
 // The colour at a point in the pattern's space; nullopt outside a `once` image, where POV-Ray's
 // image_map is clear.
