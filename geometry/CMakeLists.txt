@@ -8,6 +8,8 @@ add_library(povtrace_geometry STATIC
   kd_tree.cpp
   corner_weights.cpp
   statistics.cpp
+  true_type_font.cpp
+  text.cpp
 )
 target_include_directories(povtrace_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povtrace_geometry PUBLIC povtrace_scene PRIVATE TBB::tbb)

@@ -1,5 +1,7 @@
 #include "geometry/bounds.h"
 
+#include "geometry/text.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -250,8 +252,9 @@ Box3 shapeBox(const Shape& shape, const Transform& t) {
         return transformed({glm::dvec3(0.0), glm::dvec3(1.0, top, 1.0)}, t);
     }
     if (const auto* s = std::get_if<Text>(&shape)) {
-        // Without the font's glyph outlines: one unit per character, one unit high.
-        return transformed({glm::dvec3(0.0), glm::dvec3(double(s->text.size()), 1.0, s->thickness)}, t);
+        if (!s->layout) return transformed({glm::dvec3(0.0), glm::dvec3(double(s->text.size()), 1.0, s->thickness)}, t);
+        const BoundingBox box = textBounds(*s->layout, t);
+        return {box.minimum, box.maximum};
     }
     return unbounded();
 }

@@ -6,6 +6,7 @@
 
 #include "geometry/intersect.h"
 #include "geometry/shape_hits.h"
+#include "geometry/text.h"
 
 #include <glm/geometric.hpp>
 
@@ -382,6 +383,7 @@ SceneObject Parser::parseObject(ShapeRule forcedRule) {
         const ShapeRule rule = forcedRule ? forcedRule : shapeRule(first.keyword);
         if (!rule) reject(take(), "an object");
         object.shape = (this->*rule)();
+        if (std::holds_alternative<Text>(object.shape)) object.transform = textTurn();
         if (!renderable(object.shape)) notRendered(where, shapeName(object.shape));
         break;
     }
@@ -643,7 +645,7 @@ void Parser::parseGlobalSettings() {
             parseExpression();  // settings that do not change POV-Ray 3.7's picture, or not yet
             break;
         case Keyword::HfGray16: if (beginsFloat(peekOperator())) parseExpression(); break;
-        case Keyword::Charset: take(); break;
+        case Keyword::Charset: utf8Charset_ = take().is(Keyword::Utf8); break;
         case Keyword::Radiosity:
         case Keyword::Photons:
         case Keyword::Subsurface: skipBlock(token); break;

@@ -8,6 +8,7 @@
 #include "parser/parser.h"
 
 #include "geometry/shape_hits.h"
+#include "geometry/text.h"
 #include "image/image_io.h"
 
 #include <glm/geometric.hpp>
@@ -698,7 +699,14 @@ Shape Parser::parseText() {
     acceptComma();
     const Value offset = parseExpression();
     if (!offset.isNumeric()) throw SceneError(keyword.location, "expected the text's offset");
-    text.offset = offset.isFloat() ? glm::dvec3(offset.number(), 0, 0) : offset.asVector(3).xyz();
+    text.offset = offset.isFloat() ? glm::dvec3(offset.number()) : offset.asVector(3).xyz();
+    if (!text.fontPath.empty()) {
+        try {
+            text.layout = layoutText(text, utf8Charset_ ? FontCharset::Utf8 : FontCharset::Ascii);
+        } catch (const FontError& error) {
+            throw SceneError(fontToken.location, "cannot read TrueType font '" + text.fontPath + "': " + error.what());
+        }
+    }
     return text;
 }
 
