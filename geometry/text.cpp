@@ -180,7 +180,8 @@ GlyphShape glyphShape(const Glyph& glyph) {
         for (std::size_t j = 1; j <= last; ++j) {
             include(q[j]);
             if (contour.onCurve[j]) {
-                shape.segments.push_back({from, q[j], q[j], false});
+                // After an arc that ends on this very point the line has no length: no hit, no crossing.
+                if (q[j] != from) shape.segments.push_back({from, q[j], q[j], false});
                 from = q[j];
                 continue;
             }
