@@ -47,6 +47,7 @@ add_bad_input_test(unsupported_feature   "unsupported.pov:3:16: error: 'pattern'
 add_bad_input_test(bad_switch_value      "error: .*\\+Wabc"                                        +I${BAD}/syntax_error.pov +Wabc +Oout.png)
 add_bad_input_test(missing_ini           "error: .*no_such_settings.ini"                          ${BAD}/no_such_settings.ini +I${BAD}/syntax_error.pov +Oout.png)
 add_bad_input_test(unknown_output_format "error: .*\\+FZ"                                          +I${BAD}/syntax_error.pov +FZ +Oout.png)
+add_bad_input_test(bad_font              "bad_font.pov:2:12: error: cannot read TrueType font .*not_a_font.ttf" +I${BAD}/bad_font.pov +Oout.png)
 
 # ---------------------------------------------------------------------------------------------------
 # Reference tests: every scene under scenes/, rendered by POV-Ray during the test run and by povtrace
