@@ -81,7 +81,28 @@ void glyphHits(const GlyphShape& shape, const glm::dvec3& p, const glm::dvec3& d
         const double z = p.z + t * d.z;
         if (z >= 0 && z <= thickness) add(t, {nx, ny, 0});
     };
+    // Walls are met only where the ray runs between z = 0 and z = thickness (and ahead): a piece
+    // whose box misses that stretch of the ray's trace is passed by.
+    glm::dvec2 reachLo(-INFINITY), reachHi(INFINITY);
+    {
+        double tNear = std::max(lo, kNearestHit), tFar = hi;
+        if (std::abs(d.z) > 0) {
+            double t0 = -p.z / d.z, t1 = (thickness - p.z) / d.z;
+            if (t0 > t1) std::swap(t0, t1);
+            const double slack = 1e-9 * (std::abs(t0) + std::abs(t1)) + 1e-12;
+            tNear = std::max(tNear, t0 - slack), tFar = std::min(tFar, t1 + slack);
+        } else if (p.z < 0 || p.z > thickness) {
+            return;
+        }
+        if (tNear > tFar) return;
+        if (std::isfinite(tFar)) {
+            const glm::dvec2 a(p.x + tNear * d.x, p.y + tNear * d.y), b(p.x + tFar * d.x, p.y + tFar * d.y);
+            const glm::dvec2 margin = 1e-9 * (glm::abs(a) + glm::abs(b)) + 1e-12;
+            reachLo = glm::min(a, b) - margin, reachHi = glm::max(a, b) + margin;
+        }
+    }
     for (const GlyphSegment& s : shape.segments) {
+        if (s.hi.x < reachLo.x || s.lo.x > reachHi.x || s.hi.y < reachLo.y || s.lo.y > reachHi.y) continue;
         const double x0 = s.p0.x, y0 = s.p0.y, x1 = s.p1.x, y1 = s.p1.y;
         if (!s.curve) {
             const double dx = x1 - x0, dy = y1 - y0;
@@ -194,6 +215,10 @@ GlyphShape glyphShape(const Glyph& glyph) {
             from = to;
         }
     }
+    for (GlyphSegment& s : shape.segments) {
+        s.lo = glm::min(s.p0, glm::min(s.p1, s.p2));
+        s.hi = glm::max(s.p0, glm::max(s.p1, s.p2));
+    }
     return shape;
 }
 
@@ -202,6 +227,8 @@ bool insideGlyph(const GlyphShape& shape, double x, double y) {
     if (shape.segments.empty() || y > shape.hi.y || y < shape.lo.y || x > shape.hi.x + 1e-9) return false;
     int crossings = 0;
     for (const GlyphSegment& s : shape.segments) {
+        // A piece wholly above, below or left of the point does not cross the line towards +x.
+        if (y < s.lo.y || y > s.hi.y || x > s.hi.x + 1e-9) continue;
         const double x0 = s.p0.x, y0 = s.p0.y, x1 = s.p1.x, y1 = s.p1.y;
         if (!s.curve) {
             if (y0 == y1 || (y0 < y) == (y1 < y)) continue;

@@ -25,6 +25,7 @@ class KdTree;
 struct GlyphSegment {
     glm::dvec2 p0, p1, p2;
     bool curve = false;
+    glm::dvec2 lo{0.0}, hi{0.0};  // around its points: a ray that passes this box cannot meet it
 };
 
 // One glyph's outline in pieces, in ems, with its origin where the font has it.
