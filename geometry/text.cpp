@@ -57,6 +57,29 @@ bool meetsBox(const Ray& ray, const glm::dvec3& inverseDirection, const Bounding
     return true;
 }
 
+// Walls are met only where the ray runs between z = 0 and z = thickness, and ahead: the box of that
+// stretch of the ray's trace in the plane (unbounded for a ray along the plane), or false if there
+// is no such stretch. A margin covers the rounding of the hits' z.
+bool wallReach(const glm::dvec3& p, const glm::dvec3& d, double thickness, double tNear, double tFar, glm::dvec2& lo,
+               glm::dvec2& hi) {
+    lo = glm::dvec2(-INFINITY), hi = glm::dvec2(INFINITY);
+    if (d.z != 0) {
+        double t0 = -p.z / d.z, t1 = (thickness - p.z) / d.z;
+        if (t0 > t1) std::swap(t0, t1);
+        const double slack = 1e-9 * (std::abs(t0) + std::abs(t1)) + 1e-12;
+        tNear = std::max(tNear, t0 - slack), tFar = std::min(tFar, t1 + slack);
+    } else if (p.z < 0 || p.z > thickness) {
+        return false;
+    }
+    if (tNear > tFar) return false;
+    if (std::isfinite(tFar)) {
+        const glm::dvec2 from(p.x + tNear * d.x, p.y + tNear * d.y), to(p.x + tFar * d.x, p.y + tFar * d.y);
+        const glm::dvec2 margin = 1e-9 * (glm::abs(from) + glm::abs(to)) + 1e-12;
+        lo = glm::min(from, to) - margin, hi = glm::max(from, to) + margin;
+    }
+    return true;
+}
+
 // A glyph's hits: its caps (z = 0 facing -z, z = thickness facing +z) where the point is inside the
 // outline, and its walls, the outline swept along z. `p` is in the glyph's own space. The walls'
 // normals are POV-Ray's: the outline's direction turned a quarter clockwise, which faces out of a
@@ -81,26 +104,8 @@ void glyphHits(const GlyphShape& shape, const glm::dvec3& p, const glm::dvec3& d
         const double z = p.z + t * d.z;
         if (z >= 0 && z <= thickness) add(t, {nx, ny, 0});
     };
-    // Walls are met only where the ray runs between z = 0 and z = thickness (and ahead): a piece
-    // whose box misses that stretch of the ray's trace is passed by.
-    glm::dvec2 reachLo(-INFINITY), reachHi(INFINITY);
-    {
-        double tNear = std::max(lo, kNearestHit), tFar = hi;
-        if (std::abs(d.z) > 0) {
-            double t0 = -p.z / d.z, t1 = (thickness - p.z) / d.z;
-            if (t0 > t1) std::swap(t0, t1);
-            const double slack = 1e-9 * (std::abs(t0) + std::abs(t1)) + 1e-12;
-            tNear = std::max(tNear, t0 - slack), tFar = std::min(tFar, t1 + slack);
-        } else if (p.z < 0 || p.z > thickness) {
-            return;
-        }
-        if (tNear > tFar) return;
-        if (std::isfinite(tFar)) {
-            const glm::dvec2 a(p.x + tNear * d.x, p.y + tNear * d.y), b(p.x + tFar * d.x, p.y + tFar * d.y);
-            const glm::dvec2 margin = 1e-9 * (glm::abs(a) + glm::abs(b)) + 1e-12;
-            reachLo = glm::min(a, b) - margin, reachHi = glm::max(a, b) + margin;
-        }
-    }
+    glm::dvec2 reachLo, reachHi;
+    if (!wallReach(p, d, thickness, std::max(lo, kNearestHit), hi, reachLo, reachHi)) return;
     for (const GlyphSegment& s : shape.segments) {
         if (s.hi.x < reachLo.x || s.lo.x > reachHi.x || s.hi.y < reachLo.y || s.lo.y > reachHi.y) continue;
         const double x0 = s.p0.x, y0 = s.p0.y, x1 = s.p1.x, y1 = s.p1.y;
