@@ -7,11 +7,13 @@
 #include "geometry/roots.h"
 #include "geometry/sor.h"
 #include "geometry/statistics.h"
+#include "geometry/text.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace povtrace {
 
@@ -366,15 +368,21 @@ std::shared_ptr<const KdTree> buildTriangleTree(const MeshData& mesh) {
     return std::make_shared<const KdTree>(boxes);
 }
 
+namespace {
+
+// What the geometry module does not intersect yet (and CSG, which intersect.h handles); every other
+// primitive has a surface.
+template <typename S>
+constexpr bool kNoSurfaceYet =
+    std::is_same_v<S, Csg> || std::is_same_v<S, Superellipsoid> || std::is_same_v<S, Blob> ||
+    std::is_same_v<S, Polynomial> || std::is_same_v<S, BicubicPatch> || std::is_same_v<S, Ovus> ||
+    std::is_same_v<S, SphereSweep> || std::is_same_v<S, Isosurface> || std::is_same_v<S, Parametric> ||
+    std::is_same_v<S, JuliaFractal>;
+
+}  // namespace
+
 bool hasSurface(const Shape& shape) {
-    return std::holds_alternative<Sphere>(shape) || std::holds_alternative<Plane>(shape) ||
-           std::holds_alternative<Box>(shape) || std::holds_alternative<Cylinder>(shape) ||
-           std::holds_alternative<Cone>(shape) || std::holds_alternative<Disc>(shape) ||
-           std::holds_alternative<Torus>(shape) || std::holds_alternative<Triangle>(shape) ||
-           std::holds_alternative<SmoothTriangle>(shape) || std::holds_alternative<Polygon>(shape) ||
-           std::holds_alternative<Quadric>(shape) || std::holds_alternative<Mesh>(shape) ||
-           std::holds_alternative<HeightField>(shape) ||
-           std::holds_alternative<Lathe>(shape) || std::holds_alternative<Sor>(shape) || std::holds_alternative<Prism>(shape);
+    return std::visit([](const auto& s) { return !kNoSurfaceYet<std::decay_t<decltype(s)>>; }, shape);
 }
 
 namespace {
@@ -405,6 +413,7 @@ struct HitsOf {
     void operator()(const Lathe& s) const { latheHits(s, ray, lo, hi, hits); }
     void operator()(const Sor& s) const { sorHits(s, ray, lo, hi, hits); }
     void operator()(const Prism& s) const { prismHits(s, ray, lo, hi, hits); }
+    void operator()(const Text& s) const { textHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -463,6 +472,7 @@ struct InsideOf {
     bool operator()(const Lathe& s) const { return latheInside(s, p); }
     bool operator()(const Sor& s) const { return sorInside(s, p); }
     bool operator()(const Prism& s) const { return prismInside(s, p); }
+    bool operator()(const Text& s) const { return textInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };
