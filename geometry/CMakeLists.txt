@@ -2,6 +2,8 @@
 # inside(), min_extent() and max_extent(); the renderer for drawing.
 add_library(povtrace_geometry STATIC
   roots.cpp
+  polynomial_solver.cpp
+  polynomial_surface.cpp
   shape_hits.cpp
   intersect.cpp
   bounds.cpp

@@ -272,15 +272,15 @@ namespace {
 
 int termCount(int order) { return (order + 1) * (order + 2) * (order + 3) / 6; }
 
-// Where the term x^i y^j z^k sits in POV-Ray's coefficient order: by falling total degree, then
-// falling power of x, then of y.
+// Where the term x^i y^j z^k sits in POV-Ray's coefficient order: by falling power of x, then of y,
+// then of z (x^4, x^3 y, x^3 z, x^3, x^2 y^2, ... for a quartic).
 int termIndex(int order, int i, int j, int k) {
     int index = 0;
-    const int degree = i + j + k;
-    for (int d = order; d > degree; --d) index += (d + 1) * (d + 2) / 2;
-    for (int a = degree; a > i; --a) index += degree - a + 1;
-    return index + (degree - i - j);
-    (void)k;
+    // Every power of x above i comes first, with all (j, k) of total at most order - that power.
+    for (int a = order; a > i; --a) index += (order - a + 1) * (order - a + 2) / 2;
+    // Then, at x^i, every power of y above j, each with its powers of z.
+    for (int b = order - i; b > j; --b) index += order - i - b + 1;
+    return index + (order - i - j - k);
 }
 
 }  // namespace

@@ -130,8 +130,9 @@ struct Quadric {
 };
 
 // poly, cubic, quartic and polynomial: a polynomial of x, y, z of order 2 to 35 set to zero.
-// coefficients are in POV-Ray's order: terms x^i y^j z^k sorted by falling i, then j, then k, for
-// i + j + k from `order` down to 0 — (order+1)(order+2)(order+3)/6 of them.
+// coefficients are in POV-Ray's order: the terms x^i y^j z^k with i + j + k <= order, sorted by
+// falling i, then j, then k (x^4, x^3 y, x^3 z, x^3, x^2 y^2, ...) — (order+1)(order+2)(order+3)/6
+// of them.
 struct Polynomial {
     int order = 2;
     std::vector<double> coefficients;
