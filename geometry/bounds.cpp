@@ -136,9 +136,28 @@ std::optional<PlaneCut> planeCut(const SceneObject& child, const Transform& t) {
     return std::nullopt;
 }
 
+Box3 objectBox(const SceneObject& object, const Transform& parent);
+
+// A poly has no box of its own: POV-Ray gives it its first clipped_by object's, and narrows that, as
+// it narrows every object's (which bounds.cpp does not do yet for the others), to the boxes of its
+// clipped_by and bounded_by objects that are not inverted.
+Box3 polynomialBox(const SceneObject& object, const Transform& t) {
+    Box3 box = object.clippedBy.empty() ? unbounded() : objectBox(object.clippedBy.front(), t);
+    auto narrow = [&](const SceneObject& limit) {
+        if (limit.inverse) return;
+        const Box3 b = objectBox(limit, t);
+        box.lo = glm::max(box.lo, b.lo);
+        box.hi = glm::min(box.hi, b.hi);
+    };
+    for (const SceneObject& bound : object.boundedBy) narrow(bound);
+    for (const SceneObject& clip : object.clippedBy) narrow(clip);
+    return box;
+}
+
 Box3 objectBox(const SceneObject& object, const Transform& parent) {
     const Transform t = object.transform.then(parent);
     const auto* csg = std::get_if<Csg>(&object.shape);
+    if (std::holds_alternative<Polynomial>(object.shape)) return polynomialBox(object, t);
     if (!csg) return shapeBox(object.shape, t);
     if (csg->children.empty()) return unbounded();
     if (csg->kind == CsgKind::Union || csg->kind == CsgKind::Merge) {
@@ -176,7 +195,7 @@ Box3 shapeBox(const Shape& shape, const Transform& t) {
         }
         return transformed({s->center - s->radius, s->center + s->radius}, t);
     }
-    if (std::holds_alternative<Plane>(shape) || std::holds_alternative<Polynomial>(shape)) return unbounded();
+    if (std::holds_alternative<Plane>(shape)) return unbounded();
     if (const auto* s = std::get_if<Box>(&shape)) return transformed({s->minimum, s->maximum}, t);
     if (const auto* s = std::get_if<Cylinder>(&shape)) return frustumBox(s->base, s->cap, s->radius, s->radius, t);
     if (const auto* s = std::get_if<Cone>(&shape)) return frustumBox(s->base, s->cap, s->baseRadius, s->capRadius, t);

@@ -7,7 +7,8 @@
 //   - unbounded shapes (plane, poly, ...) have POV-Ray's "infinite" box, +-1e10;
 //   - union and merge take the box around their children's, intersection the overlap of its
 //     children's (a plane along an axis cuts it), difference the first child's;
-//   - clipped_by, bounded_by and inverse leave the box as the shape's.
+//   - clipped_by, bounded_by and inverse leave the box as the shape's, except for a poly: it takes
+//     its first clipped_by object's box, narrowed to its bounded_by and other clipped_by boxes.
 // POV-Ray stores a box as a single-precision corner and size; bounds() rounds the same way.
 
 #include "scene/scene.h"

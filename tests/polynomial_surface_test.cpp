@@ -2,6 +2,7 @@
 // sequences, with their thresholds), the hits, normals and inside tests of the surfaces, and where
 // the parser puts polynomial { xyz(i,j,k): c } terms. Expected values are worked out by hand.
 
+#include "geometry/bounds.h"
 #include "geometry/intersect.h"
 #include "geometry/polynomial_solver.h"
 #include "geometry/polynomial_surface.h"
@@ -256,6 +257,19 @@ TEST(PolynomialSurface, SexticBySturm) {
     expectDirection(hit->normal, {0.6, 0, -0.8});
     EXPECT_TRUE(inside(sextic, {0.5, 0.5, 0}));
     EXPECT_FALSE(inside(sextic, {1, 1, 0}));
+}
+
+TEST(PolynomialSurface, BoxIsUnboundedUnlessClippedOrBounded) {
+    SceneObject free = object(unitSphere());
+    EXPECT_TRUE(isUnbounded(bounds(free)));
+    // POV-Ray: the first clipped_by object's box, narrowed to the bounded_by boxes, then moved.
+    SceneObject clipped = free;
+    clipped.clippedBy.push_back(object(Box{{-1, -1, -1}, {1, 2, 3}}));
+    clipped.boundedBy.push_back(object(Box{{-2, -2, -2}, {2, 2, 2}}));
+    clipped.transform = Transform::translation({1, 0, 0});
+    const BoundingBox box = bounds(clipped);
+    EXPECT_EQ(box.minimum, glm::dvec3(0, -1, -1));
+    EXPECT_EQ(box.maximum, glm::dvec3(2, 2, 2));
 }
 
 // ---------------------------------------------------------------------------------------------------
