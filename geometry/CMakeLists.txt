@@ -4,6 +4,7 @@ add_library(povtrace_geometry STATIC
   roots.cpp
   polynomial_solver.cpp
   polynomial_surface.cpp
+  blob_surface.cpp
   shape_hits.cpp
   intersect.cpp
   bounds.cpp

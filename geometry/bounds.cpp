@@ -1,5 +1,7 @@
 #include "geometry/bounds.h"
 
+#include "geometry/blob_surface.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -13,6 +15,30 @@ namespace {
 
 constexpr double kEpsilon = 1e-10;
 constexpr double kSmallTolerance = 1e-3;  // POV-Ray's SMALL_TOLERANCE: the thickness of flat shapes' boxes
+
+}  // namespace
+
+Transform coordinateFrame(const glm::dvec3& origin, glm::dvec3 up, double radius, double length) {
+    glm::dvec3 axis;
+    if (std::abs(up.z) > 1.0 - kEpsilon) {
+        axis = {1, 0, 0};
+        up.z = up.z < 0 ? -1.0 : 1.0;
+    } else {
+        axis = glm::normalize(glm::dvec3(-up.y, up.x, 0));
+    }
+    const double angle = std::acos(std::clamp(up.z, -1.0, 1.0));
+    const double c = std::cos(angle), s = std::sin(angle), k = 1 - c;
+    const double x = axis.x, y = axis.y, z = axis.z;
+    // The rotation by `angle` about `axis` (columns are the images of the unit vectors).
+    glm::dmat4 rotation(1.0);
+    rotation[0] = glm::dvec4(x * x + c * (1 - x * x), x * y * k + z * s, x * z * k - y * s, 0);
+    rotation[1] = glm::dvec4(x * y * k - z * s, y * y + c * (1 - y * y), y * z * k + x * s, 0);
+    rotation[2] = glm::dvec4(x * z * k + y * s, y * z * k - x * s, z * z + c * (1 - z * z), 0);
+    Transform r{rotation, glm::transpose(rotation)};
+    return Transform::scaling({radius, radius, length}).then(r).then(Transform::translation(origin));
+}
+
+namespace {
 
 struct Box3 {
     glm::dvec3 lo{INFINITY}, hi{-INFINITY};
@@ -41,28 +67,6 @@ Box3 transformed(const Box3& box, const Transform& transform) {
     return result;
 }
 
-// POV-Ray's Compute_Coordinate_Transform: the unit shape along z scaled to (radius, radius, length),
-// turned about (-up.y, up.x, 0) until z points along `up`, and moved to `origin`.
-Transform canonicalFrame(const glm::dvec3& origin, glm::dvec3 up, double radius, double length) {
-    glm::dvec3 axis;
-    if (std::abs(up.z) > 1.0 - kEpsilon) {
-        axis = {1, 0, 0};
-        up.z = up.z < 0 ? -1.0 : 1.0;
-    } else {
-        axis = glm::normalize(glm::dvec3(-up.y, up.x, 0));
-    }
-    const double angle = std::acos(std::clamp(up.z, -1.0, 1.0));
-    const double c = std::cos(angle), s = std::sin(angle), k = 1 - c;
-    const double x = axis.x, y = axis.y, z = axis.z;
-    // The rotation by `angle` about `axis` (columns are the images of the unit vectors).
-    glm::dmat4 rotation(1.0);
-    rotation[0] = glm::dvec4(x * x + c * (1 - x * x), x * y * k + z * s, x * z * k - y * s, 0);
-    rotation[1] = glm::dvec4(x * y * k - z * s, y * y + c * (1 - y * y), y * z * k + x * s, 0);
-    rotation[2] = glm::dvec4(x * z * k + y * s, y * z * k - x * s, z * z + c * (1 - z * z), 0);
-    Transform r{rotation, glm::transpose(rotation)};
-    return Transform::scaling({radius, radius, length}).then(r).then(Transform::translation(origin));
-}
-
 Box3 pointsBox(const std::vector<glm::dvec3>& points, const Transform& t) {
     Box3 box;
     for (const glm::dvec3& p : points) box.include(t.point(p));
@@ -82,7 +86,7 @@ Box3 frustumBox(const glm::dvec3& base, const glm::dvec3& cap, double baseRadius
     const double length = glm::length(a);
     a /= length;
     if (std::abs(capRadius - baseRadius) < kEpsilon) {
-        return transformed({glm::dvec3(-1, -1, 0), glm::dvec3(1, 1, 1)}, canonicalFrame(base, a, baseRadius, length).then(t));
+        return transformed({glm::dvec3(-1, -1, 0), glm::dvec3(1, 1, 1)}, coordinateFrame(base, a, baseRadius, length).then(t));
     }
     // A cone is the part from `dist` to 1 of a unit cone with its tip at the origin, as POV-Ray keeps it.
     glm::dvec3 small = base, large = cap;
@@ -90,7 +94,7 @@ Box3 frustumBox(const glm::dvec3& base, const glm::dvec3& cap, double baseRadius
     if (largeRadius < smallRadius) std::swap(small, large), std::swap(smallRadius, largeRadius), a = -a;
     const double toTip = smallRadius * length / (largeRadius - smallRadius);
     const double dist = toTip / (length + toTip);
-    const Transform frame = canonicalFrame(small - a * toTip, a, largeRadius, length + toTip);
+    const Transform frame = coordinateFrame(small - a * toTip, a, largeRadius, length + toTip);
     return transformed({glm::dvec3(-1, -1, dist), glm::dvec3(1, 1, 1)}, frame.then(t));
 }
 
@@ -186,6 +190,35 @@ Box3 objectBox(const SceneObject& object, const Transform& parent) {
     return box;
 }
 
+// POV-Ray's blob box: around a sphere about each element of positive strength. An element with a
+// frame of its own gets as radius the largest side of the box around its frame's image of the cube
+// [0, r]^3, which overestimates any turned one.
+Box3 blobBox(const BlobField& field) {
+    Box3 box;
+    for (const BlobElement& e : field.elements) {
+        if (e.c[2] <= 0.0) continue;
+        glm::dvec3 center = e.center;
+        double r2 = e.radiusSquared;
+        if (e.kind == BlobElement::Kind::BaseHemisphere) center = glm::dvec3(0.0);
+        if (e.kind == BlobElement::Kind::ApexHemisphere) center = {0, 0, e.length};
+        if (e.kind == BlobElement::Kind::Cylinder) {
+            center = {0, 0, 0.5 * e.length};
+            r2 = e.radiusSquared + 0.25 * e.length * e.length;
+        }
+        if (e.kind != BlobElement::Kind::Sphere) {
+            const double r = std::sqrt(r2);
+            center = e.frame.point(center);
+            const Box3 cube = transformed({glm::dvec3(0.0), glm::dvec3(r)}, e.frame);
+            const glm::dvec3 size = cube.hi - cube.lo;
+            const double side = std::max({std::abs(size.x), std::abs(size.y), std::abs(size.z)});
+            r2 = side * side + kEpsilon;
+        }
+        const double radius = std::sqrt(r2);
+        box.include(Box3{center - radius, center + radius});
+    }
+    return box;
+}
+
 Box3 shapeBox(const Shape& shape, const Transform& t) {
     if (const auto* s = std::get_if<Sphere>(&shape)) {
         if (isSimilarity(t)) {
@@ -201,7 +234,7 @@ Box3 shapeBox(const Shape& shape, const Transform& t) {
     if (const auto* s = std::get_if<Cone>(&shape)) return frustumBox(s->base, s->cap, s->baseRadius, s->capRadius, t);
     if (const auto* s = std::get_if<Disc>(&shape)) {
         const Box3 flat{glm::dvec3(-s->radius, -s->radius, -kSmallTolerance), glm::dvec3(s->radius, s->radius, kSmallTolerance)};
-        return transformed(flat, canonicalFrame(s->center, s->normal, 1.0, 1.0).then(t));
+        return transformed(flat, coordinateFrame(s->center, s->normal, 1.0, 1.0).then(t));
     }
     if (const auto* s = std::get_if<Torus>(&shape)) {
         const double outer = s->majorRadius + s->minorRadius;
@@ -242,15 +275,7 @@ Box3 shapeBox(const Shape& shape, const Transform& t) {
     if (const auto* s = std::get_if<Lathe>(&shape)) return transformed(revolutionBox(s->points, 0, s->points.size() - 1), t);
     if (const auto* s = std::get_if<Sor>(&shape)) return transformed(revolutionBox(s->points, 1, s->points.size() - 2), t);
     if (std::holds_alternative<Superellipsoid>(shape)) return transformed({glm::dvec3(-1.0001), glm::dvec3(1.0001)}, t);
-    if (const auto* s = std::get_if<Blob>(&shape)) {
-        Box3 box;
-        for (const BlobComponent& c : s->components) {
-            Box3 b{c.center - c.radius, c.center + c.radius};
-            if (c.kind == BlobComponent::Kind::Cylinder) b.include(Box3{c.end - c.radius, c.end + c.radius});
-            box.include(transformed(b, c.transform));
-        }
-        return transformed(box, t);
-    }
+    if (const auto* s = std::get_if<Blob>(&shape)) return transformed(blobBox(s->field ? *s->field : blobField(*s)), t);
     if (const auto* s = std::get_if<Ovus>(&shape)) {
         const double r = std::max(s->bottomRadius, s->topRadius);
         return transformed({glm::dvec3(-r, -s->bottomRadius, -r), glm::dvec3(r, s->bottomRadius + s->topRadius, r)}, t);

@@ -32,6 +32,10 @@ inline bool isUnbounded(const BoundingBox& box) {
     return false;
 }
 
+// POV-Ray's Compute_Coordinate_Transform: the unit shape along z scaled to (radius, radius, length),
+// turned about (-up.y, up.x, 0) until z points along `up` (a unit vector), and moved to `origin`.
+Transform coordinateFrame(const glm::dvec3& origin, glm::dvec3 up, double radius, double length);
+
 // The object's box in the space its transformation maps into.
 BoundingBox bounds(const SceneObject& object);
 

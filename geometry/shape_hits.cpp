@@ -1,5 +1,6 @@
 #include "geometry/shape_hits.h"
 
+#include "geometry/blob_surface.h"
 #include "geometry/polynomial_surface.h"
 #include "geometry/roots.h"
 #include "geometry/kd_tree.h"
@@ -370,7 +371,7 @@ bool hasSurface(const Shape& shape) {
            std::holds_alternative<Torus>(shape) || std::holds_alternative<Triangle>(shape) ||
            std::holds_alternative<SmoothTriangle>(shape) || std::holds_alternative<Polygon>(shape) ||
            std::holds_alternative<Quadric>(shape) || std::holds_alternative<Mesh>(shape) ||
-           std::holds_alternative<Polynomial>(shape);
+           std::holds_alternative<Polynomial>(shape) || std::holds_alternative<Blob>(shape);
 }
 
 namespace {
@@ -398,6 +399,7 @@ struct HitsOf {
     void operator()(const Quadric& s) const { quadricHits(s, ray, lo, hi, hits); }
     void operator()(const Mesh& s) const { meshHits(s, ray, lo, hi, hits); }
     void operator()(const Polynomial& s) const { polynomialHits(s, ray, lo, hi, hits); }
+    void operator()(const Blob& s) const { blobHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -448,6 +450,7 @@ struct InsideOf {
     bool operator()(const Quadric& s) const { return quadricValue(s, p) < 0; }
     bool operator()(const Mesh& s) const { return meshInside(s, p); }
     bool operator()(const Polynomial& s) const { return polynomialInside(s, p); }
+    bool operator()(const Blob& s) const { return blobInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };

@@ -7,6 +7,7 @@
 
 #include "parser/parser.h"
 
+#include "geometry/blob_surface.h"
 #include "geometry/shape_hits.h"
 #include "image/image_io.h"
 
@@ -549,6 +550,7 @@ Shape Parser::parseBlob() {
         blob.components.push_back(parseBlobComponent(sphere));
     }
     if (blob.components.empty()) throw SceneError(keyword.location, "Need at least one component in a blob.");
+    blob.field = std::make_shared<const BlobField>(blobField(blob));
     return blob;
 }
 

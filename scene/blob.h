@@ -6,6 +6,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace povtrace {
@@ -25,11 +26,16 @@ struct BlobComponent {
     Transform transform;
 };
 
+// The components as the geometry module intersects them (geometry/blob_surface.h), worked out once
+// when the blob is read.
+struct BlobField;
+
 struct Blob {
     double threshold = 1.0;
     std::vector<BlobComponent> components;
     bool sturm = false;
     bool hierarchy = true;  // a bounding hierarchy over the components
+    std::shared_ptr<const BlobField> field;
 };
 
 }  // namespace povtrace
