@@ -240,6 +240,16 @@ bool mayCrossZeroInUnitInterval(const std::array<double, 5>& c, double from, dou
     return !allAbove && !allBelow;
 }
 
+// Whether the transformation only moves, turns and scales evenly (by `scale`, positive).
+bool similarityScale(const Transform& t, double& scale) {
+    const glm::dvec3 a(t.matrix[0]), b(t.matrix[1]), c(t.matrix[2]);
+    scale = glm::length(a);
+    const double tolerance = 1e-12 * scale * scale;
+    return std::abs(glm::dot(b, b) - scale * scale) < tolerance && std::abs(glm::dot(c, c) - scale * scale) < tolerance &&
+           std::abs(glm::dot(a, b)) < tolerance && std::abs(glm::dot(a, c)) < tolerance &&
+           std::abs(glm::dot(b, c)) < tolerance && glm::dot(glm::cross(a, b), c) > 0;
+}
+
 const BlobField& fieldOf(const Blob& blob, BlobField& scratch) {
     if (blob.field) return *blob.field;
     scratch = blobField(blob);
@@ -253,10 +263,20 @@ BlobField blobField(const Blob& blob) {
     field.threshold = blob.threshold;
     for (const BlobComponent& component : blob.components) {
         if (component.kind == BlobComponent::Kind::Sphere) {
-            const bool moved = !component.transform.isIdentity();
-            BlobElement e = elementOf(component, moved ? Kind::Ellipsoid : Kind::Sphere, component.transform);
-            e.center = component.center;
-            field.elements.push_back(e);
+            // Moved, turned and evenly scaled, a sphere stays one, as in POV-Ray; otherwise it is an
+            // ellipsoid about its centre in its own space.
+            double scale = 1.0;
+            if (component.transform.isIdentity() || similarityScale(component.transform, scale)) {
+                BlobComponent moved = component;
+                moved.radius *= scale;
+                BlobElement e = elementOf(moved, Kind::Sphere, Transform{});
+                e.center = component.transform.point(component.center);
+                field.elements.push_back(e);
+            } else {
+                BlobElement e = elementOf(component, Kind::Ellipsoid, component.transform);
+                e.center = component.center;
+                field.elements.push_back(e);
+            }
             continue;
         }
         const glm::dvec3 axis = component.end - component.center;

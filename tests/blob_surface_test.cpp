@@ -152,5 +152,21 @@ TEST(BlobSurface, BoxAroundThePositiveComponents) {
     }
 }
 
+TEST(BlobSurface, TurnedAndEvenlyScaledSphereStaysASphere) {
+    // POV-Ray 3.7: sphere { <1,0,0>, 2, 1 rotate 30*z scale 2 translate y } keeps a tight box:
+    // centre (2 cos 30, 2 sin 30 + 1, 0) = (1.7321, 2, 0), radius 4.
+    const Transform moved = Transform::rotation({0, 0, 30}).then(Transform::scaling(glm::dvec3(2))).then(
+        Transform::translation({0, 1, 0}));
+    const SceneObject blob = blobOf(0.5, {sphere({1, 0, 0}, 2, 1, moved)});
+    const BoundingBox box = bounds(blob);
+    expectDirection(box.maximum - box.minimum, {8, 8, 8});
+    EXPECT_NEAR(box.minimum.x, -2.2679, 1e-4);
+    EXPECT_NEAR(box.maximum.y, 6, 1e-6);
+    // Its surface is the sphere's, radius 4 kReach about the moved centre.
+    const auto hit = nearestHit(blob, Ray{{std::sqrt(3.0), 2, -10}, {0, 0, 1}}, 1e-9, INFINITY);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->distance, 10 - 4 * kReach, 1e-9);
+}
+
 }  // namespace
 }  // namespace povtrace
