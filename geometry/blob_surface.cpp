@@ -224,8 +224,9 @@ void insertInfluence(std::vector<Influence>& list, int element, double t0, doubl
     list.insert(list.begin() + std::ptrdiff_t(j), {t1, element, false});
 }
 
-// Whether the quartic can change sign on [0, 1]: the signs of its Bernstein coefficients there.
-bool mayCrossZeroInUnitInterval(const std::array<double, 5>& c, double from, double width) {
+// Whether the quartic can change sign on [from, from + width]: the signs of its Bernstein
+// coefficients there.
+bool mayCrossZeroBetween(const std::array<double, 5>& c, double from, double width) {
     const double l = from, w = width;
     // The quartic with t = from + width s, lowest power of s last.
     const double n0 = c[0] * w * w * w * w;
@@ -344,7 +345,7 @@ void blobHits(const Blob& blob, const Ray& ray, double lo, double hi, std::vecto
         if (i + 1 < influences.size() && std::abs(in.bound - influences[i + 1].bound) < kEpsilon) continue;
         if (i + 1 >= influences.size()) continue;
         const double from = in.bound, to = influences[i + 1].bound;
-        if (!mayCrossZeroInUnitInterval(sum, from, to - from)) continue;
+        if (!mayCrossZeroBetween(sum, from, to - from)) continue;
         PolynomialRoots roots;
         const int count = solvePolynomial(4, sum.data(), blob.sturm, kRootTolerance, roots);
         for (int j = 0; j < count; ++j) {
