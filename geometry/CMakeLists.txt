@@ -8,6 +8,8 @@ add_library(povtrace_geometry STATIC
   lathe.cpp
   sor.cpp
   prism.cpp
+  polynomial_surface.cpp
+  blob_surface.cpp
   shape_hits.cpp
   height_field_hits.cpp
   intersect.cpp

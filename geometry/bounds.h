@@ -7,7 +7,8 @@
 //   - unbounded shapes (plane, poly, ...) have POV-Ray's "infinite" box, +-1e10;
 //   - union and merge take the box around their children's, intersection the overlap of its
 //     children's (a plane along an axis cuts it), difference the first child's;
-//   - clipped_by, bounded_by and inverse leave the box as the shape's.
+//   - clipped_by, bounded_by and inverse leave the box as the shape's, except for a poly: it takes
+//     its first clipped_by object's box, narrowed to its bounded_by and other clipped_by boxes.
 // POV-Ray stores a box as a single-precision corner and size; bounds() rounds the same way.
 
 #include "scene/scene.h"
@@ -30,6 +31,10 @@ inline bool isUnbounded(const BoundingBox& box) {
         if (box.maximum[axis] >= kUnboundedExtent || box.minimum[axis] <= -kUnboundedExtent) return true;
     return false;
 }
+
+// POV-Ray's Compute_Coordinate_Transform: the unit shape along z scaled to (radius, radius, length),
+// turned about (-up.y, up.x, 0) until z points along `up` (a unit vector), and moved to `origin`.
+Transform coordinateFrame(const glm::dvec3& origin, glm::dvec3 up, double radius, double length);
 
 // The object's box in the space its transformation maps into.
 BoundingBox bounds(const SceneObject& object);

@@ -77,9 +77,10 @@ void latheHits(const Lathe& lathe, const Ray& ray, double lo, double hi, std::ve
     for (std::size_t i = 0; i < count; ++i) {
         const SplineSegment s = latheSegment(lathe, i);
         if (!crossesShell(revolutionShell(s.low.x, s.high.x, s.low.y, s.high.y), p, d)) continue;
-        double c[7], roots[6];
+        double c[7];
+        PolynomialRoots roots;
         const int degree = pieceEquation(lathe.spline, s, p, d, c);
-        for (int n = solvePolynomial(degree, c, roots, sturm); n-- > 0;) {
+        for (int n = solvePolynomial(degree, c, sturm, 0.0, roots); n-- > 0;) {
             const double w = roots[n];
             if (w < 0.0 || w > 1.0) continue;
             if (std::abs(d.y) > kEpsilon) {
@@ -90,8 +91,8 @@ void latheHits(const Lathe& lathe, const Ray& ray, double lo, double hi, std::ve
             const double radius = s.at(w).x;
             const double level[3] = {d.x * d.x + d.z * d.z, 2.0 * (d.x * p.x + d.z * p.z),
                                      p.x * p.x + p.z * p.z - radius * radius};
-            double k[2];
-            for (int j = solvePolynomial(2, level, k, false); j-- > 0;) keep(k[j] / length, s, w);
+            PolynomialRoots k;
+            for (int j = solvePolynomial(2, level, false, 0.0, k); j-- > 0;) keep(k[j] / length, s, w);
         }
     }
 }
@@ -110,8 +111,8 @@ bool latheInside(const Lathe& lathe, const glm::dvec3& point) {
         if (point.y < s.low.y - kEpsilon || point.y > s.high.y + kEpsilon) continue;
         // Where the piece reaches the point's height, and whether it is out beyond the point there.
         const double height[4] = {s.a.y, s.b.y, s.c.y, s.d.y - point.y};
-        double w[3];
-        for (int n = solvePolynomial(3, height, w, lathe.sturm); n-- > 0;) {
+        PolynomialRoots w;
+        for (int n = solvePolynomial(3, height, lathe.sturm, 0.0, w); n-- > 0;) {
             if (w[n] >= 0.0 && w[n] <= 1.0 && s.at(w[n]).x - r >= 0.0) ++crossings;
         }
     }

@@ -29,14 +29,14 @@ glm::dvec3 sideNormal(const Prism& prism, const SplineSegment& s, double w, cons
 
 // The roots w of the piece's equation, highest power first in c (a cubic's four terms whatever
 // the spline; the lower splines' leading ones are zero and not looked at).
-int pieceRoots(const Prism& prism, const double c[4], double* w) {
+int pieceRoots(const Prism& prism, const double c[4], PolynomialRoots& w) {
     switch (prism.spline) {
     case OutlineSpline::Linear:
         if (std::abs(c[2]) <= kEpsilon) return 0;
         w[0] = -c[3] / c[2];
         return 1;
-    case OutlineSpline::Quadratic: return solvePolynomial(2, c + 1, w, false);
-    default: return solvePolynomial(3, c, w, prism.sturm);
+    case OutlineSpline::Quadratic: return solvePolynomial(2, c + 1, false, 0.0, w);
+    default: return solvePolynomial(3, c, prism.sturm, 0.0, w);
     }
 }
 
@@ -50,8 +50,8 @@ bool insideOutline(const Prism& prism, double u, double v) {
         // Only pieces that reach the point's v somewhere at or beyond its u can cross the ray.
         if (v < s.low.y || v > s.high.y || u > s.high.x) continue;
         const double c[4] = {s.a.y, s.b.y, s.c.y, s.d.y - v};
-        double w[3];
-        for (int n = solvePolynomial(3, c, w, prism.sturm); n-- > 0;) {
+        PolynomialRoots w;
+        for (int n = solvePolynomial(3, c, prism.sturm, 0.0, w); n-- > 0;) {
             if (w[n] >= 0.0 && w[n] <= 1.0 && s.at(w[n]).x - u >= 0.0) ++crossings;
         }
     }
@@ -96,7 +96,7 @@ void prismHits(const Prism& prism, const Ray& ray, double lo, double hi, std::ve
             else if (i < 3) c[i] = t.x * d.z - t.y * d.x;
             else c[i] = d.z * (t.x - p.x) - d.x * (t.y - p.z);
         }
-        double w[3];
+        PolynomialRoots w;
         for (int n = pieceRoots(prism, c, w); n-- > 0;) {
             if (w[n] < 0.0 || w[n] > 1.0) continue;
             const glm::dvec2 q = s.at(w[n]);

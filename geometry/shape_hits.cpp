@@ -1,8 +1,10 @@
 #include "geometry/shape_hits.h"
 
+#include "geometry/blob_surface.h"
 #include "geometry/height_field_hits.h"
 #include "geometry/kd_tree.h"
 #include "geometry/lathe.h"
+#include "geometry/polynomial_surface.h"
 #include "geometry/prism.h"
 #include "geometry/roots.h"
 #include "geometry/sor.h"
@@ -374,10 +376,9 @@ namespace {
 // primitive has a surface.
 template <typename S>
 constexpr bool kNoSurfaceYet =
-    std::is_same_v<S, Csg> || std::is_same_v<S, Superellipsoid> || std::is_same_v<S, Blob> ||
-    std::is_same_v<S, Polynomial> || std::is_same_v<S, BicubicPatch> || std::is_same_v<S, Ovus> ||
-    std::is_same_v<S, SphereSweep> || std::is_same_v<S, Isosurface> || std::is_same_v<S, Parametric> ||
-    std::is_same_v<S, JuliaFractal>;
+    std::is_same_v<S, Csg> || std::is_same_v<S, Superellipsoid> || std::is_same_v<S, BicubicPatch> ||
+    std::is_same_v<S, Ovus> || std::is_same_v<S, SphereSweep> || std::is_same_v<S, Isosurface> ||
+    std::is_same_v<S, Parametric> || std::is_same_v<S, JuliaFractal>;
 
 }  // namespace
 
@@ -414,6 +415,8 @@ struct HitsOf {
     void operator()(const Sor& s) const { sorHits(s, ray, lo, hi, hits); }
     void operator()(const Prism& s) const { prismHits(s, ray, lo, hi, hits); }
     void operator()(const Text& s) const { textHits(s, ray, lo, hi, hits); }
+    void operator()(const Polynomial& s) const { polynomialHits(s, ray, lo, hi, hits); }
+    void operator()(const Blob& s) const { blobHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -473,6 +476,8 @@ struct InsideOf {
     bool operator()(const Sor& s) const { return sorInside(s, p); }
     bool operator()(const Prism& s) const { return prismInside(s, p); }
     bool operator()(const Text& s) const { return textInside(s, p); }
+    bool operator()(const Polynomial& s) const { return polynomialInside(s, p); }
+    bool operator()(const Blob& s) const { return blobInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };

@@ -69,8 +69,8 @@ SorPiece piece(const Sor& sor, std::size_t i) {
     // extreme from root n replacing candidate n).
     double x[4] = {p[1].x, p[2].x, p[1].x, p[2].x};
     const double slope[3] = {3.0 * s.a, 2.0 * s.b, s.c};
-    double roots[2];
-    for (int n = solvePolynomial(2, slope, roots, false); n-- > 0;)
+    PolynomialRoots roots;
+    for (int n = solvePolynomial(2, slope, false, 0.0, roots); n-- > 0;)
         if (roots[n] >= y1 && roots[n] <= y2) x[n] = std::sqrt(s.radiusSquared(roots[n]));
     s.r1 = std::min(std::min(x[0], x[1]), std::min(x[2], x[3]));
     s.r2 = std::max(std::max(x[0], x[1]), std::max(x[2], x[3]));
@@ -121,8 +121,8 @@ void sorHits(const Sor& sor, const Ray& ray, double lo, double hi, std::vector<L
         const double c[4] = {s.a * d.y * d.y * d.y, d.y * d.y * (3.0 * s.a * p.y + s.b) - across,
                              d.y * (p.y * (3.0 * s.a * p.y + 2.0 * s.b) + s.c) - 2.0 * (p.x * d.x + p.z * d.z),
                              p.y * (p.y * (s.a * p.y + s.b) + s.c) + s.d - p.x * p.x - p.z * p.z};
-        double roots[3];
-        for (int n = solvePolynomial(3, c, roots, sor.sturm); n-- > 0;) {
+        PolynomialRoots roots;
+        for (int n = solvePolynomial(3, c, sor.sturm, 0.0, roots); n-- > 0;) {
             const double h = p.y + roots[n] * d.y;
             if (h < s.low || h > s.high) continue;
             const double t = roots[n] / length;

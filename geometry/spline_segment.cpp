@@ -76,9 +76,9 @@ SplineSegment splineSegment(OutlineSpline kind, const glm::dvec2* p, bool backwa
         // extreme found by root k over candidate k, so the ends survive in the other two.
         for (int axis = 0; axis < 2; ++axis) {
             const double slope[3] = {3.0 * s.a[axis], 2.0 * s.b[axis], s.c[axis]};
-            double w[2];
+            PolynomialRoots w;
             double* values = axis == 0 ? x : y;
-            for (int n = solvePolynomial(2, slope, w, false); n-- > 0;) {
+            for (int n = solvePolynomial(2, slope, false, 0.0, w); n-- > 0;) {
                 if (w[n] >= 0.0 && w[n] <= 1.0)
                     values[n] = w[n] * (w[n] * (w[n] * s.a[axis] + s.b[axis]) + s.c[axis]) + s.d[axis];
             }

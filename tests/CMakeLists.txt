@@ -21,6 +21,8 @@ add_executable(povtrace_unit_tests
   prism_test.cpp
   image_lookup_test.cpp
   text_test.cpp
+  polynomial_surface_test.cpp
+  blob_surface_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_texture povtrace_options
   povtrace_app GTest::gtest_main)

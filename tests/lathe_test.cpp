@@ -42,39 +42,39 @@ void expectDirection(const glm::dvec3& actual, const glm::dvec3& expected, doubl
 
 // ---- The solver
 
-TEST(PolynomialSolver, ClosedFormsAndSturm) {
-    double roots[6];
+TEST(PolynomialSolver, ClosedFormsAndSturmWithoutTheSmallRootRule) {
+    PolynomialRoots roots;
     // 2 (x - 1)(x - 3): a quadratic.
     const double quadratic[] = {2, -8, 6};
-    ASSERT_EQ(solvePolynomial(2, quadratic, roots, false), 2);
+    ASSERT_EQ(solvePolynomial(2, quadratic, false, 0.0, roots), 2);
     EXPECT_NEAR(std::max(roots[0], roots[1]), 3, 1e-12);
     EXPECT_NEAR(std::min(roots[0], roots[1]), 1, 1e-12);
     // A discriminant within 1e-10 of zero: one double root.
     const double touching[] = {1, -2, 1 - 1e-12};
-    ASSERT_EQ(solvePolynomial(2, touching, roots, false), 1);
+    ASSERT_EQ(solvePolynomial(2, touching, false, 0.0, roots), 1);
     EXPECT_NEAR(roots[0], 1, 1e-12);
     // A tiny leading coefficient is dropped: 1e-11 x^2 + x - 2 is taken as linear.
     const double nearlyLinear[] = {1e-11, 1, -2};
-    ASSERT_EQ(solvePolynomial(2, nearlyLinear, roots, false), 1);
+    ASSERT_EQ(solvePolynomial(2, nearlyLinear, false, 0.0, roots), 1);
     EXPECT_DOUBLE_EQ(roots[0], 2);
     // (x + 1)(x - 2)(x - 5): the closed form finds all three, Sturm only the positive ones.
     const double cubic[] = {1, -6, 3, 10};
-    EXPECT_EQ(solvePolynomial(3, cubic, roots, false), 3);
-    ASSERT_EQ(solvePolynomial(3, cubic, roots, true), 2);
+    EXPECT_EQ(solvePolynomial(3, cubic, false, 0.0, roots), 3);
+    ASSERT_EQ(solvePolynomial(3, cubic, true, 0.0, roots), 2);
     EXPECT_NEAR(std::min(roots[0], roots[1]), 2, 1e-9);
     EXPECT_NEAR(std::max(roots[0], roots[1]), 5, 1e-9);
     // (x - 1)(x - 2)(x - 3)(x - 4), in closed form.
     const double quartic[] = {1, -10, 35, -50, 24};
-    ASSERT_EQ(solvePolynomial(4, quartic, roots, false), 4);
-    std::sort(roots, roots + 4);
+    ASSERT_EQ(solvePolynomial(4, quartic, false, 0.0, roots), 4);
+    std::sort(roots.begin(), roots.begin() + 4);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(roots[i], i + 1, 1e-9);
     // (x^2 - 0.25)(x - 0.5)(x - 2)(x^2 + 1): a sextic, always by Sturm: 0.5 (double) and 2.
     // Expanded: (x^2 - 0.25)(x^2 + 1) = x^4 + 0.75 x^2 - 0.25; (x - 0.5)(x - 2) = x^2 - 2.5 x + 1.
     const double sextic[] = {1, -2.5, 1.75, -1.875, 0.5, 0.625, -0.25};
-    const int n = solvePolynomial(6, sextic, roots, false);
+    const int n = solvePolynomial(6, sextic, false, 0.0, roots);
     ASSERT_GE(n, 2);
     ASSERT_LE(n, 6);
-    std::vector<double> found(roots, roots + n);
+    std::vector<double> found(roots.begin(), roots.begin() + n);
     std::sort(found.begin(), found.end());
     EXPECT_NEAR(found.front(), 0.5, 1e-6);
     EXPECT_NEAR(found.back(), 2, 1e-9);
