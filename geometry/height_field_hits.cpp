@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 
 namespace povtrace {
 
@@ -28,11 +27,7 @@ struct Grid {
     int columns, rows;  // points, not cells
     double water;       // the lowest height that exists, in steps
 
-    // The 16-bit value POV-Ray keeps: the height's float times 65535, truncated. This gives back
-    // exactly the value an 8- or 16-bit image held.
-    double at(int column, int row) const {
-        return double(std::uint16_t(heights.at(column, row) * 65535.0f));
-    }
+    double at(int column, int row) const { return heights.at(column, row); }
     glm::dvec3 scale() const { return {columns - 1.0, kStepsPerUnit, rows - 1.0}; }
 };
 

@@ -12,6 +12,10 @@ struct Image {
     int width = 0;
     int height = 0;
     std::vector<glm::vec4> pixels;  // width * height, row-major
+    // How the file held its values, where the picture was read from one (height fields depend on it):
+    // its channels (1 or 2 for grey) and its integer bits per channel (0 for floating point).
+    int fileChannels = 4;
+    int fileBits = 0;
 
     Image() = default;
     Image(int w, int h) : width(w), height(h), pixels(std::size_t(w) * std::size_t(h), glm::vec4(0, 0, 0, 1)) {}

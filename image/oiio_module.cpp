@@ -109,6 +109,10 @@ Image readWithOiio(const std::filesystem::path& path) {
     std::vector<float> data(std::size_t(spec.width) * spec.height * spec.nchannels);
     buffer.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, data.data());
     const int n = spec.nchannels;
+    image.fileChannels = n;
+    const OIIO::ImageSpec& file = buffer.nativespec();  // spec() describes the floats in memory
+    const bool integer = file.format.basetype == OIIO::TypeDesc::UINT8 || file.format.basetype == OIIO::TypeDesc::UINT16;
+    image.fileBits = integer ? file.get_int_attribute("oiio:BitsPerSample", int(file.format.size()) * 8) : 0;
     for (std::size_t i = 0; i < image.pixels.size(); ++i) {
         const float* p = &data[i * n];
         glm::vec4 value(0, 0, 0, 1);

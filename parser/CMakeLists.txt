@@ -7,6 +7,7 @@ add_library(povtrace_parser STATIC
   lights.cpp
   camera.cpp
   shapes.cpp
+  height_grids.cpp
   object_modifiers.cpp
   directives.cpp
   expressions.cpp

@@ -686,6 +686,12 @@ bool Parser::isFunction(const Value& value) {
            std::holds_alternative<std::shared_ptr<const VectorFunction>>(thing);
 }
 
+FunctionContext Parser::functionContext() const {
+    FunctionContext context;
+    context.noiseGenerator = scene_.globals.noiseGenerator.value_or(scene_.languageVersion < 3.5 ? 1 : 2);
+    return context;
+}
+
 // CALL: NAME '(' FLOAT { [','] FLOAT } ')', exactly as many floats as the function has parameters.
 Value Parser::callFunction(const Token& name, const Value& value) {
     const auto& thing = value.thing()->thing;
@@ -706,8 +712,7 @@ Value Parser::callFunction(const Token& name, const Value& value) {
         throw SceneError(name.location, "'" + name.text +
                                             "' is built on a pattern or pigment, and evaluating those in functions is "
                                             "not supported yet");
-    FunctionContext context;
-    context.noiseGenerator = scene_.globals.noiseGenerator.value_or(scene_.languageVersion < 3.5 ? 1 : 2);
+    const FunctionContext context = functionContext();
     if (function) return Value((*function)->evaluate(arguments, context));
     double result[5] = {};
     (*vector)->evaluate(arguments, result, context);

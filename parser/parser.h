@@ -147,6 +147,9 @@ private:
     std::filesystem::path findImageFile(const std::string& name, const std::string& format, SourceLocation where);
     std::shared_ptr<const HeightGrid> loadHeightGrid(const std::string& file, const std::string& format,
                                                      SourceLocation where);
+    // `function W, H { ... }` after the keyword: the function sampled into a grid of W x H points, as
+    // POV-Ray does; null (and reported) where the function cannot be evaluated yet.
+    std::shared_ptr<const HeightGrid> sampleHeightGrid(const Token& keyword, int& columns, int& rows);
     Shape parseText();
     Shape parseMesh();
     void parseMeshTriangle(MeshData& data, bool smooth);
@@ -255,6 +258,8 @@ private:
     std::shared_ptr<const Function> parseFloatFunction();
     std::shared_ptr<const VectorFunction> parseSplineFunction();  // `spline { ... }` inside function { }
     static bool isFunction(const Value& value);
+    // What functions evaluated at parse time read of the scene so far.
+    FunctionContext functionContext() const;
     // `F(1, 2, 3)` in an ordinary expression, `value` a declared function: a float, or a vector or
     // colour for a vector function.
     Value callFunction(const Token& name, const Value& value);

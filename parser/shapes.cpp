@@ -9,6 +9,7 @@
 
 #include "geometry/shape_hits.h"
 #include "image/image_io.h"
+#include "parser/height_grids.h"
 
 #include <glm/geometric.hpp>
 
@@ -597,12 +598,9 @@ Shape Parser::parseHeightField() {
     };
     const Token& first = peek();
     if (first.is(Keyword::Function)) {
-        const Token keyword = take();
         field.format = "function";
-        field.functionColumns = int(parseFloat());
-        acceptComma();
-        field.functionRows = int(parseFloat());
-        skipBlock(keyword);  // the function itself waits for user functions
+        const Token keyword = take();
+        field.grid = sampleHeightGrid(keyword, field.functionColumns, field.functionRows);
     } else {
         if (first.is(TokenKind::Keyword) && formats.count(first.keyword)) field.format = formats.at(take().keyword);
         const Token nameToken = peek();
@@ -641,23 +639,33 @@ std::shared_ptr<const HeightGrid> Parser::loadHeightGrid(const std::string& file
         warn(where, "cannot read height_field image '" + file + "': " + error.what());
         return nullptr;
     }
-    auto grid = std::make_shared<HeightGrid>();
-    grid->columns = image.width;
-    grid->rows = image.height;
-    grid->heights.resize(image.pixels.size());
-    // POV-Ray's TGA and POT height fields carry 16 bits as red (high byte) and green (low byte); other
-    // images give their grey value. Image row 0 is the top, which is the far edge (z = 1).
-    const bool twoBytes = format == "tga" || format == "pot";
-    for (int row = 0; row < image.height; ++row) {
-        for (int column = 0; column < image.width; ++column) {
-            const glm::vec4& p = image.at(column, image.height - 1 - row);
-            const float height = twoBytes ? (std::round(p.r * 255.0f) * 256.0f + std::round(p.g * 255.0f)) / 65535.0f
-                                          : p.r == p.g && p.g == p.b ? p.r  // grey as stored, not re-weighted
-                                                                      : 0.299f * p.r + 0.587f * p.g + 0.114f * p.b;
-            grid->heights[std::size_t(row) * image.width + column] = height;
-        }
+    return std::make_shared<HeightGrid>(heightGridOfImage(image, format));
+}
+
+std::shared_ptr<const HeightGrid> Parser::sampleHeightGrid(const Token& keyword, int& columns, int& rows) {
+    // As POV-Ray, the resolution rounds to the nearest whole number.
+    columns = int(parseFloat() + 0.5);
+    acceptComma();
+    rows = int(parseFloat() + 0.5);
+    if (columns < 2 || rows < 2) throw SceneError(keyword.location, "a function height_field needs at least 2 x 2 points");
+    if (!peek().is(TokenKind::LeftBrace)) unexpected(peek(), "'{' after the function height_field's resolution");
+    tokens_.unget(Token(keyword));
+    const Value value = parseFunctionDeclaration();
+    const auto& thing = value.thing()->thing;
+    const auto* function = std::get_if<std::shared_ptr<const Function>>(&thing);
+    const auto* vector = std::get_if<std::shared_ptr<const VectorFunction>>(&thing);
+    // POV-Ray takes a float function or a colour (five-valued) one.
+    if (vector && (*vector)->resultSize() != 5) vector = nullptr;
+    if (!function && !vector) throw SceneError(keyword.location, "Unsupported function type in function image.");
+    const bool supported = function ? (*function)->supported() : (*vector)->supported();
+    if (!supported) {
+        // As an unreadable image: the shape stays, without heights, and is reported.
+        warn(keyword.location, "height_field function built on a pattern or pigment that functions cannot evaluate yet");
+        return nullptr;
     }
-    return grid;
+    return std::make_shared<HeightGrid>(heightGridOfFunction(function ? function->get() : nullptr,
+                                                             vector ? vector->get() : nullptr, columns, rows,
+                                                             functionContext()));
 }
 
 // ---------------------------------------------------------------------------------------------------

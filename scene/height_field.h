@@ -1,6 +1,7 @@
 #pragma once
 // height_field: a grid of heights over the unit square of x-z, height 0 to 1 along y.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,9 +11,10 @@ namespace povtrace {
 struct HeightGrid {
     int columns = 0;  // along x
     int rows = 0;     // along z
-    // rows * columns heights in 0..1, row 0 at z = 0. POV-Ray keeps them as 16-bit values.
-    std::vector<float> heights;
-    float at(int column, int row) const { return heights[std::size_t(row) * columns + column]; }
+    // rows * columns heights, row 0 at z = 0, as POV-Ray keeps them: 16-bit steps, 65536 to the unit
+    // (so the highest, 65535, sits a step below 1).
+    std::vector<std::uint16_t> heights;
+    std::uint16_t at(int column, int row) const { return heights[std::size_t(row) * columns + column]; }
 };
 
 struct HeightField {
@@ -20,7 +22,7 @@ struct HeightField {
     std::string format;  // "png", "tga", ... or "function"
     std::string file;    // the file as found, for images
     int functionColumns = 0, functionRows = 0;  // the function form's resolution
-    // The grid; empty while it cannot be computed yet (the function form needs user functions).
+    // The grid; empty where the image could not be read.
     std::shared_ptr<const HeightGrid> grid;
     bool smooth = false;
     double waterLevel = 0.0;  // heights below this are left out

@@ -1,5 +1,5 @@
 // height_field: flat triangles, smooth normals, a water level and a CSG cut (inside test), from a
-// 24x16 grey map written by shapes_height_field.py.
+// 24x16 grey map written by shapes_height_field.py; and the function form, sampled at parse time.
 #version 3.7;
 global_settings { assumed_gamma 1 }
 
@@ -33,4 +33,13 @@ intersection {
         translate <-0.5, 0, -0.5> scale <1, 0.8, 1> translate <0, 0, -1.6>
     }
     pigment { color rgb <0.5, 0.6, 1> }
+}
+
+// The function form: a float function over 32 x 12 points, its last row at z = 0.
+height_field {
+    function 32, 12 { 0.35 + 0.25 * sin(x * 9) * cos(y * 4) }
+    smooth
+    translate <-0.5, 0, -0.5> scale <3.6, 0.5, 0.9> translate <0, 0, 1.6>
+    pigment { color rgb <0.8, 0.8, 0.9> }
+    finish { diffuse 0.8 specular 0.4 }
 }

@@ -12,6 +12,7 @@ add_executable(povtrace_unit_tests
   geometry_test.cpp
   kd_tree_test.cpp
   height_field_test.cpp
+  height_grid_test.cpp
   finish_terms_test.cpp
   pattern_test.cpp
   normal_perturbation_test.cpp

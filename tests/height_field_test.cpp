@@ -15,7 +15,7 @@ namespace {
 HeightField fieldOf(std::initializer_list<int> steps, bool smooth = false, double waterLevel = 0.0) {
     auto grid = std::make_shared<HeightGrid>();
     grid->columns = 3, grid->rows = 3;
-    for (const int s : steps) grid->heights.push_back(float(s) / 65535.0f);
+    for (const int s : steps) grid->heights.push_back(std::uint16_t(s));
     HeightField field;
     field.grid = grid;
     field.smooth = smooth;

@@ -1,0 +1,71 @@
+// The 16-bit heights a height_field takes from a function or an image (parser/height_grids.h), against
+// values worked out by hand and values POV-Ray 3.7 gave for the same input.
+
+#include "parser/height_grids.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace povtrace {
+namespace {
+
+// a*x + b*y + c.
+std::shared_ptr<const Function> plane(double a, double b, double c) {
+    Function::Builder f({"x", "y", "z"});
+    f.emit(FunctionOp::Parameter, 0);
+    f.emit(FunctionOp::MultiplyConstant, 0, 0, a);
+    f.emit(FunctionOp::Parameter, 1);
+    f.emit(FunctionOp::MultiplyConstant, 0, 0, b);
+    f.emit(FunctionOp::Add);
+    f.emit(FunctionOp::AddConstant, 0, 0, c);
+    return f.finish();
+}
+
+// A pigment function of one colour.
+class Uniform final : public VectorFunction {
+public:
+    Uniform(double r, double g, double b) : rgb_{r, g, b} {}
+    int parameterCount() const override { return 3; }
+    int resultSize() const override { return 5; }
+    void evaluate(const double*, double* result, const FunctionContext&) const override {
+        for (int i = 0; i < 3; ++i) result[i] = rgb_[i];
+        result[3] = result[4] = 0.0;
+    }
+    std::string kindName() const override { return "pigment"; }
+
+private:
+    double rgb_[3];
+};
+
+std::vector<int> heightsOf(const HeightGrid& grid) { return {grid.heights.begin(), grid.heights.end()}; }
+
+TEST(HeightGrid, FunctionIsSampledAtGridPointsWithItsLastRowAtZZero) {
+    // x from 0 to 1 over three columns, y over two rows; y = 1 is the row at z = 0.
+    const auto f = plane(0.5, 0.25, 0.0);
+    const HeightGrid grid = heightGridOfFunction(f.get(), nullptr, 3, 2, {});
+    EXPECT_EQ(grid.columns, 3);
+    EXPECT_EQ(grid.rows, 2);
+    // value * 65535, cut to a whole number: 0.25 -> 16383, 0.5 -> 32767, 0.75 -> 49151.
+    EXPECT_EQ(heightsOf(grid), (std::vector<int>{16383, 32767, 49151, 0, 16383, 32767}));
+}
+
+TEST(HeightGrid, FunctionValuesOutsideZeroToOneWrapAroundAsInPovRay) {
+    const auto above = plane(0, 0, 1.5), below = plane(0, 0, -0.25);
+    // 1.5 * 65535 = 98302.5 -> 98302 - 65536; -0.25 * 65535 = -16383.75 -> 65536 - 16383.
+    EXPECT_EQ(heightGridOfFunction(above.get(), nullptr, 2, 2, {}).at(1, 1), 32766);
+    EXPECT_EQ(heightGridOfFunction(below.get(), nullptr, 2, 2, {}).at(0, 1), 49153);
+}
+
+TEST(HeightGrid, PigmentFunctionGivesTheGreyOfItsSixteenBitChannels) {
+    // Channels 19660, 39321 and 58981 of 65535, weighted 0.297, 0.589, 0.114: POV-Ray gives 35722.
+    const Uniform colour(0.3, 0.6, 0.9);
+    const HeightGrid grid = heightGridOfFunction(nullptr, &colour, 2, 2, {});
+    EXPECT_EQ(heightsOf(grid), (std::vector<int>{35722, 35722, 35722, 35722}));
+    // White falls just short of 65535: the three weights add up to a hair under 1 in doubles.
+    const Uniform white(1, 1, 1);
+    EXPECT_EQ(heightGridOfFunction(nullptr, &white, 2, 2, {}).at(0, 0), 65534);
+}
+
+}  // namespace
+}  // namespace povtrace
