@@ -18,6 +18,16 @@ std::uint16_t storedChannel(double value) {
 // A stored 16-bit channel read back as a float, as POV-Ray's images give it.
 float channelValue(std::uint16_t stored) { return float(stored) / 65535.0f; }
 
+// POV-Ray reads grey PNGs of 8 bits or fewer as a palette of greys and stores each pixel as its
+// entry's grey, weighted in floats and cut to a byte: about half the values come out a step low
+// (234 as 233).
+float pngGreyByte(float value, int bits) {
+    const float largest = float((1 << bits) - 1);
+    const float entry = float(std::lround(value * largest)) / largest;
+    const float grey = entry * 0.297f + entry * 0.589f + entry * 0.114f;
+    return float(std::uint8_t(grey * 255.0f));
+}
+
 }  // namespace
 
 HeightGrid heightGridOfFunction(const Function* function, const VectorFunction* pigment, int columns, int rows,
@@ -51,16 +61,37 @@ HeightGrid heightGridOfImage(const Image& image, const std::string& format) {
     grid.columns = image.width;
     grid.rows = image.height;
     grid.heights.resize(image.pixels.size());
-    // POV-Ray's TGA and POT height fields carry 16 bits as red (high byte) and green (low byte); other
-    // images give their grey value. Image row 0 is the top, which is the far edge (z = 1).
-    const bool twoBytes = format == "tga" || format == "pot";
+    const bool grey = image.fileChannels <= 2;
+    const bool pngGrey = grey && format == "png" && image.fileBits <= 8;
+    // Files of 8 bits or fewer are read as bytes (POV-Ray widens 1, 2 and 4 bits to 8); floating-point
+    // ones go the way of bytes too, since POV-Ray's float pictures say 255 is their largest value.
+    const bool wide = image.fileBits > 8;
+    const float largest = wide ? 65535.0f : 255.0f;
+    const auto stored = [&](float value) { return float(std::lround(value * largest)); };
     for (int row = 0; row < image.height; ++row) {
+        // Image row 0 is the top, which is the far edge (z = 1).
+        const int y = image.height - 1 - row;
+        std::uint16_t* line = &grid.heights[std::size_t(row) * image.width];
         for (int column = 0; column < image.width; ++column) {
-            const glm::vec4& p = image.at(column, image.height - 1 - row);
-            const float height = twoBytes ? (std::round(p.r * 255.0f) * 256.0f + std::round(p.g * 255.0f)) / 65535.0f
-                                          : p.r == p.g && p.g == p.b ? p.r  // grey as stored, not re-weighted
-                                                                      : 0.299f * p.r + 0.587f * p.g + 0.114f * p.b;
-            grid.heights[std::size_t(row) * image.width + column] = std::uint16_t(height * 65535.0f);
+            const glm::vec4& p = image.at(column, y);
+            if (image.fileBits == 0) {
+                // As 8-bit colour below, on the unrounded values (not checked against POV-Ray).
+                line[column] = std::uint16_t(std::int64_t((double(p.r) * 256.0 + p.g) * 255.0) & 0xffff);
+            } else if (grey) {
+                // The grey value as POV-Ray's picture gives it, a float, scaled to 16 bits.
+                const float value = pngGrey ? pngGreyByte(p.r, image.fileBits) : stored(p.r);
+                line[column] = std::uint16_t(value / largest * 65535.0f);
+            } else if (wide) {
+                // 16-bit colour: its grey, with POV-Ray's weights.
+                const float r = stored(p.r) / largest, g = stored(p.g) / largest, b = stored(p.b) / largest;
+                line[column] = std::uint16_t((0.297 * r + 0.589 * g + 0.114 * b) * 65535.0f);
+            } else {
+                // 8-bit colour: red is the high byte and green the low one, blue is ignored. (POV-Ray 3.7's
+                // source reads (r * 255 + g) * 255, but 3.7.0 as shipped gives 256 * red + green, and so
+                // do we.) A palette image would give its index times 256 instead, but OpenImageIO hands
+                // over palettes expanded to their colours, so PNG and GIF palettes take this path too.
+                line[column] = std::uint16_t(stored(p.r) * 256.0f + stored(p.g));
+            }
         }
     }
     return grid;

@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace povtrace {
@@ -605,7 +606,13 @@ Shape Parser::parseHeightField() {
         if (first.is(TokenKind::Keyword) && formats.count(first.keyword)) field.format = formats.at(take().keyword);
         const Token nameToken = peek();
         const std::string name = parseString();
-        if (field.format.empty()) field.format = std::filesystem::path(name).extension().string().substr(1);
+        if (field.format.empty()) {
+            // The extension names the format: "x.PNG" is a png.
+            field.format = std::filesystem::path(name).extension().string();
+            if (!field.format.empty()) field.format.erase(0, 1);
+            std::transform(field.format.begin(), field.format.end(), field.format.begin(),
+                           [](unsigned char c) { return char(std::tolower(c)); });
+        }
         field.file = findImageFile(name, field.format, nameToken.location).string();
         field.grid = loadHeightGrid(field.file, field.format, nameToken.location);
     }

@@ -67,5 +67,41 @@ TEST(HeightGrid, PigmentFunctionGivesTheGreyOfItsSixteenBitChannels) {
     EXPECT_EQ(heightGridOfFunction(nullptr, &white, 2, 2, {}).at(0, 0), 65534);
 }
 
+// A 1 x 1 picture of one colour, as readImage gives a file's values (stored / largest).
+Image pixel(int r, int g, int b, int channels, int bits) {
+    const float largest = float((1 << bits) - 1);
+    Image image(2, 2);
+    for (glm::vec4& p : image.pixels) p = {r / largest, g / largest, b / largest, 1.0f};
+    image.fileChannels = channels;
+    image.fileBits = bits;
+    return image;
+}
+
+int heightOf(const Image& image, const std::string& format) { return heightGridOfImage(image, format).at(0, 0); }
+
+TEST(HeightGrid, EightBitColourTakesRedAsTheHighByteAndGreenAsTheLow) {
+    // As POV-Ray 3.7.0 gives them for PNG and TGA files; blue plays no part.
+    EXPECT_EQ(heightOf(pixel(100, 200, 50, 3, 8), "png"), 100 * 256 + 200);
+    EXPECT_EQ(heightOf(pixel(3, 7, 9, 3, 8), "jpeg"), 3 * 256 + 7);
+    EXPECT_EQ(heightOf(pixel(255, 255, 0, 4, 8), "tga"), 65535);
+}
+
+TEST(HeightGrid, SixteenBitColourGivesItsGrey) {
+    // (0.297 * 1000 + 0.589 * 30000 + 0.114 * 50000) / 65535 of the way up: 23667, a hair under in floats.
+    EXPECT_EQ(heightOf(pixel(1000, 30000, 50000, 3, 16), "png"), 23666);
+}
+
+TEST(HeightGrid, GreyGivesItsValueScaledToSixteenBits) {
+    EXPECT_EQ(heightOf(pixel(234, 234, 234, 1, 8), "pgm"), 234 * 257);
+    EXPECT_EQ(heightOf(pixel(12345, 12345, 12345, 1, 16), "png"), 12345);
+}
+
+TEST(HeightGrid, EightBitGreyPngsComeOutAStepLowWhereTheirWeightedGreyDoes) {
+    // POV-Ray 3.7.0 gives 233 * 257 for a grey PNG's 234, and 2 * 257 for its 3, but 77 * 257 for 77.
+    EXPECT_EQ(heightOf(pixel(234, 234, 234, 1, 8), "png"), 233 * 257);
+    EXPECT_EQ(heightOf(pixel(3, 3, 3, 1, 8), "png"), 2 * 257);
+    EXPECT_EQ(heightOf(pixel(77, 77, 77, 1, 8), "png"), 77 * 257);
+}
+
 }  // namespace
 }  // namespace povtrace
