@@ -10,7 +10,7 @@ target_link_libraries(povtrace_image_oiio PRIVATE glm::glm PkgConfig::OpenImageI
 set_target_properties(povtrace_image_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-add_library(povtrace_image STATIC encoding.cpp image_io.cpp compare.cpp)
+add_library(povtrace_image STATIC encoding.cpp image_io.cpp compare.cpp palette.cpp)
 target_include_directories(povtrace_image PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povtrace_image PUBLIC glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(povtrace_image PRIVATE POVTRACE_IMAGE_MODULE="$<TARGET_FILE:povtrace_image_oiio>")

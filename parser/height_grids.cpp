@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <unordered_map>
 
 namespace povtrace {
 
@@ -26,6 +27,31 @@ float pngGreyByte(float value, int bits) {
     const float entry = float(std::lround(value * largest)) / largest;
     const float grey = entry * 0.297f + entry * 0.589f + entry * 0.114f;
     return float(std::uint8_t(grey * 255.0f));
+}
+
+// Palette images give their index times 256; a POT file is a GIF twice as wide as its field, whose left
+// half holds the heights' high bytes and right half their low bytes.
+HeightGrid heightGridOfIndices(const Image& image, const std::vector<PaletteEntry>& palette, bool pot) {
+    std::unordered_map<std::uint32_t, std::uint16_t> indexOf;
+    const auto key = [](int r, int g, int b) { return std::uint32_t(r) << 16 | std::uint32_t(g) << 8 | std::uint32_t(b); };
+    // Where two entries share a colour, the first one's index is all the expanded picture can tell.
+    for (std::size_t i = palette.size(); i-- > 0;) indexOf[key(palette[i][0], palette[i][1], palette[i][2])] = std::uint16_t(i);
+    const auto index = [&](int x, int y) -> std::uint16_t {
+        const glm::vec4& p = image.at(x, y);
+        const auto found = indexOf.find(key(int(std::lround(p.r * 255)), int(std::lround(p.g * 255)), int(std::lround(p.b * 255))));
+        return found == indexOf.end() ? 0 : found->second;
+    };
+    HeightGrid grid;
+    grid.columns = pot ? image.width / 2 : image.width;
+    grid.rows = image.height;
+    grid.heights.resize(std::size_t(grid.columns) * grid.rows);
+    for (int row = 0; row < grid.rows; ++row) {
+        const int y = image.height - 1 - row;
+        for (int column = 0; column < grid.columns; ++column)
+            grid.heights[std::size_t(row) * grid.columns + column] =
+                std::uint16_t(index(column, y) * 256 + (pot ? index(column + grid.columns, y) : 0));
+    }
+    return grid;
 }
 
 }  // namespace
@@ -56,7 +82,8 @@ HeightGrid heightGridOfFunction(const Function* function, const VectorFunction* 
     return grid;
 }
 
-HeightGrid heightGridOfImage(const Image& image, const std::string& format) {
+HeightGrid heightGridOfImage(const Image& image, const std::string& format, const std::vector<PaletteEntry>& palette) {
+    if (!palette.empty()) return heightGridOfIndices(image, palette, format == "pot");
     HeightGrid grid;
     grid.columns = image.width;
     grid.rows = image.height;
@@ -88,8 +115,7 @@ HeightGrid heightGridOfImage(const Image& image, const std::string& format) {
             } else {
                 // 8-bit colour: red is the high byte and green the low one, blue is ignored. (POV-Ray 3.7's
                 // source reads (r * 255 + g) * 255, but 3.7.0 as shipped gives 256 * red + green, and so
-                // do we.) A palette image would give its index times 256 instead, but OpenImageIO hands
-                // over palettes expanded to their colours, so PNG and GIF palettes take this path too.
+                // do we.)
                 line[column] = std::uint16_t(stored(p.r) * 256.0f + stored(p.g));
             }
         }

@@ -646,7 +646,7 @@ std::shared_ptr<const HeightGrid> Parser::loadHeightGrid(const std::string& file
         warn(where, "cannot read height_field image '" + file + "': " + error.what());
         return nullptr;
     }
-    return std::make_shared<HeightGrid>(heightGridOfImage(image, format));
+    return std::make_shared<HeightGrid>(heightGridOfImage(image, format, paletteOf(file)));
 }
 
 std::shared_ptr<const HeightGrid> Parser::sampleHeightGrid(const Token& keyword, int& columns, int& rows) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <vector>
 
 namespace povtrace {
@@ -101,6 +103,51 @@ TEST(HeightGrid, EightBitGreyPngsComeOutAStepLowWhereTheirWeightedGreyDoes) {
     EXPECT_EQ(heightOf(pixel(234, 234, 234, 1, 8), "png"), 233 * 257);
     EXPECT_EQ(heightOf(pixel(3, 3, 3, 1, 8), "png"), 2 * 257);
     EXPECT_EQ(heightOf(pixel(77, 77, 77, 1, 8), "png"), 77 * 257);
+}
+
+TEST(HeightGrid, PaletteImagesGiveTheirIndexTimes256) {
+    // Expanded colours, as OpenImageIO gives them, turned back into indices 2 and 1.
+    const std::vector<PaletteEntry> palette = {{{0, 0, 0}}, {{10, 20, 30}}, {{200, 100, 50}}};
+    Image image = pixel(200, 100, 50, 3, 8);
+    image.at(1, 1) = {10 / 255.0f, 20 / 255.0f, 30 / 255.0f, 1.0f};  // the bottom row's right pixel
+    const HeightGrid grid = heightGridOfImage(image, "png", palette);
+    EXPECT_EQ(heightsOf(grid), (std::vector<int>{512, 256, 512, 512}));
+}
+
+TEST(HeightGrid, PotFilesPairHighBytesOnTheLeftWithLowBytesOnTheRight) {
+    std::vector<PaletteEntry> palette;
+    for (int i = 0; i < 8; ++i) palette.push_back({{std::uint8_t(i * 30), 0, std::uint8_t(i)}});
+    // 4 x 1 indices 1, 2 | 5, 7: a field of two points, 1 * 256 + 5 and 2 * 256 + 7.
+    Image image(4, 2);
+    const int indices[4] = {1, 2, 5, 7};
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x) image.at(x, y) = {indices[x] * 30 / 255.0f, 0.0f, indices[x] / 255.0f, 1.0f};
+    image.fileChannels = 3, image.fileBits = 8;
+    const HeightGrid grid = heightGridOfImage(image, "pot", palette);
+    EXPECT_EQ(grid.columns, 2);
+    EXPECT_EQ(heightsOf(grid), (std::vector<int>{261, 519, 261, 519}));
+}
+
+TEST(HeightGrid, PaletteIsReadFromGifAndPngFiles) {
+    const auto dir = std::filesystem::temp_directory_path();
+    const auto write = [&](const char* name, const std::string& bytes) {
+        std::ofstream(dir / name, std::ios::binary) << bytes;
+        return dir / name;
+    };
+    // GIF87a, 2 x 1, a global table of 2 entries (packed byte 0x80); then nothing we read.
+    const std::string gif = std::string("GIF87a\x02\x00\x01\x00\x80\x00\x00", 13) + "\x01\x02\x03\x04\x05\x06";
+    const auto gifPath = write("povtrace_palette_test.gif", gif);
+    EXPECT_EQ(paletteOf(gifPath), (std::vector<PaletteEntry>{{{1, 2, 3}}, {{4, 5, 6}}}));
+    // PNG signature, IHDR (13 bytes, colour type 3), PLTE of one entry; CRCs are not checked.
+    const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + std::string("\0\0\0\x0dIHDR\0\0\0\x01\0\0\0\x01\x08\x03\0\0\0CRC!", 25) +
+                            std::string("\0\0\0\x03PLTE\x07\x08\x09" "CRC!", 15);
+    const auto pngPath = write("povtrace_palette_test.png", png);
+    EXPECT_EQ(paletteOf(pngPath), (std::vector<PaletteEntry>{{{7, 8, 9}}}));
+    // A grey PNG (colour type 0) has no table to use.
+    std::string grey = png;
+    grey[8 + 8 + 9] = 0;
+    EXPECT_TRUE(paletteOf(write("povtrace_palette_test_grey.png", grey)).empty());
+    std::filesystem::remove(gifPath), std::filesystem::remove(pngPath), std::filesystem::remove(dir / "povtrace_palette_test_grey.png");
 }
 
 }  // namespace
