@@ -8,6 +8,7 @@ add_library(povtrace_geometry STATIC
   kd_tree.cpp
   corner_weights.cpp
   statistics.cpp
+  superellipsoid_hits.cpp
 )
 target_include_directories(povtrace_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povtrace_geometry PUBLIC povtrace_scene PRIVATE TBB::tbb)
