@@ -1,5 +1,7 @@
 #include "geometry/bounds.h"
 
+#include "geometry/julia_fractal_hits.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -243,7 +245,10 @@ Box3 shapeBox(const Shape& shape, const Transform& t) {
     }
     if (const auto* s = std::get_if<Isosurface>(&shape)) return transformed(containerBox(s->containedBy), t);
     if (const auto* s = std::get_if<Parametric>(&shape)) return transformed(containerBox(s->containedBy), t);
-    if (std::holds_alternative<JuliaFractal>(shape)) return transformed({glm::dvec3(-2.0), glm::dvec3(2.0)}, t);
+    if (const auto* s = std::get_if<JuliaFractal>(&shape)) {
+        const double r = juliaBoundingRadius(*s);
+        return transformed({glm::dvec3(-r), glm::dvec3(r)}, t);
+    }
     if (const auto* s = std::get_if<HeightField>(&shape)) {
         double top = 1.0;
         if (s->grid && !s->grid->heights.empty()) top = *std::max_element(s->grid->heights.begin(), s->grid->heights.end());

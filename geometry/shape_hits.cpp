@@ -1,6 +1,7 @@
 #include "geometry/shape_hits.h"
 
 #include "geometry/roots.h"
+#include "geometry/julia_fractal_hits.h"
 #include "geometry/kd_tree.h"
 #include "geometry/statistics.h"
 #include "geometry/superellipsoid_hits.h"
@@ -370,7 +371,7 @@ bool hasSurface(const Shape& shape) {
            std::holds_alternative<Torus>(shape) || std::holds_alternative<Triangle>(shape) ||
            std::holds_alternative<SmoothTriangle>(shape) || std::holds_alternative<Polygon>(shape) ||
            std::holds_alternative<Quadric>(shape) || std::holds_alternative<Mesh>(shape) ||
-           std::holds_alternative<Superellipsoid>(shape);
+           std::holds_alternative<Superellipsoid>(shape) || std::holds_alternative<JuliaFractal>(shape);
 }
 
 namespace {
@@ -398,6 +399,7 @@ struct HitsOf {
     void operator()(const Quadric& s) const { quadricHits(s, ray, lo, hi, hits); }
     void operator()(const Mesh& s) const { meshHits(s, ray, lo, hi, hits); }
     void operator()(const Superellipsoid& s) const { superellipsoidHits(s, ray, lo, hi, hits); }
+    void operator()(const JuliaFractal& s) const { juliaFractalHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -448,6 +450,7 @@ struct InsideOf {
     bool operator()(const Quadric& s) const { return quadricValue(s, p) < 0; }
     bool operator()(const Mesh& s) const { return meshInside(s, p); }
     bool operator()(const Superellipsoid& s) const { return superellipsoidInside(s, p); }
+    bool operator()(const JuliaFractal& s) const { return juliaFractalInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };

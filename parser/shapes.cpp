@@ -954,6 +954,7 @@ Shape Parser::parseParametric() {
 //                 [slice <NORMAL>, DISTANCE] }
 Shape Parser::parseJuliaFractal() {
     beginShape();
+    const SourceLocation shapeStart = peek().location;
     JuliaFractal julia;
     {
         const SourceLocation where = peek().location;
@@ -978,8 +979,9 @@ Shape Parser::parseJuliaFractal() {
         else if (accept(Keyword::Pwr)) {
             julia.function = JuliaFunction::Pwr;
             julia.exponent = parseUvVector();
-        } else if (accept(Keyword::MaxIteration)) julia.maxIteration = int(parseFloat());
-        else if (accept(Keyword::Precision)) julia.precision = parseFloat();
+        } else if (accept(Keyword::MaxIteration)) julia.maxIteration = std::max(1, int(std::floor(parseFloat())));
+        // Below 1 the march's least step, 1/precision, would exceed a unit: POV-Ray holds it at 1.
+        else if (accept(Keyword::Precision)) julia.precision = std::max(1.0, parseFloat());
         else if (accept(Keyword::Slice)) {
             const SourceLocation where = peek().location;
             const Value v = parseExpression();
@@ -988,8 +990,16 @@ Shape Parser::parseJuliaFractal() {
             julia.sliceNormal = {n[0], n[1], n[2], n[3]};
             acceptComma();
             julia.sliceDistance = parseFloat();
+            // POV-Ray makes the normal unit length but leaves the distance as written.
+            const double length = glm::length(julia.sliceNormal);
+            if (length < 1e-10) throw SceneError(where, "the slice's normal is zero");
+            if (std::abs(julia.sliceNormal.w) < 1e-10) throw SceneError(where, "the slice's normal has no t component");
+            julia.sliceNormal /= length;
         } else break;
     }
+    if (julia.algebra == JuliaAlgebra::Quaternion && julia.function != JuliaFunction::Sqr &&
+        julia.function != JuliaFunction::Cube)
+        throw SceneError(shapeStart, "a quaternion julia_fractal supports only sqr and cube");
     return julia;
 }
 
