@@ -19,6 +19,8 @@ add_library(povtrace_geometry STATIC
   statistics.cpp
   true_type_font.cpp
   text.cpp
+  superellipsoid_hits.cpp
+  julia_fractal_hits.cpp
 )
 target_include_directories(povtrace_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povtrace_geometry PUBLIC povtrace_scene PRIVATE TBB::tbb)

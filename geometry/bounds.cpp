@@ -2,6 +2,7 @@
 
 #include "geometry/blob_surface.h"
 #include "geometry/height_field_hits.h"
+#include "geometry/julia_fractal_hits.h"
 #include "geometry/lathe.h"
 #include "geometry/prism.h"
 #include "geometry/sor.h"
@@ -277,7 +278,10 @@ Box3 shapeBox(const Shape& shape, const Transform& t) {
     }
     if (const auto* s = std::get_if<Isosurface>(&shape)) return transformed(containerBox(s->containedBy), t);
     if (const auto* s = std::get_if<Parametric>(&shape)) return transformed(containerBox(s->containedBy), t);
-    if (std::holds_alternative<JuliaFractal>(shape)) return transformed({glm::dvec3(-2.0), glm::dvec3(2.0)}, t);
+    if (const auto* s = std::get_if<JuliaFractal>(&shape)) {
+        const double r = juliaBoundingRadius(*s);
+        return transformed({glm::dvec3(-r), glm::dvec3(r)}, t);
+    }
     if (const auto* s = std::get_if<HeightField>(&shape)) {
         const BoundingBox box = heightFieldBox(*s);
         return transformed({box.minimum, box.maximum}, t);

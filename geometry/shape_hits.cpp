@@ -2,6 +2,7 @@
 
 #include "geometry/blob_surface.h"
 #include "geometry/height_field_hits.h"
+#include "geometry/julia_fractal_hits.h"
 #include "geometry/kd_tree.h"
 #include "geometry/lathe.h"
 #include "geometry/polynomial_surface.h"
@@ -9,6 +10,7 @@
 #include "geometry/roots.h"
 #include "geometry/sor.h"
 #include "geometry/statistics.h"
+#include "geometry/superellipsoid_hits.h"
 #include "geometry/text.h"
 
 #include <glm/geometric.hpp>
@@ -376,9 +378,8 @@ namespace {
 // primitive has a surface.
 template <typename S>
 constexpr bool kNoSurfaceYet =
-    std::is_same_v<S, Csg> || std::is_same_v<S, Superellipsoid> || std::is_same_v<S, BicubicPatch> ||
-    std::is_same_v<S, Ovus> || std::is_same_v<S, SphereSweep> || std::is_same_v<S, Isosurface> ||
-    std::is_same_v<S, Parametric> || std::is_same_v<S, JuliaFractal>;
+    std::is_same_v<S, Csg> || std::is_same_v<S, BicubicPatch> || std::is_same_v<S, Ovus> ||
+    std::is_same_v<S, SphereSweep> || std::is_same_v<S, Isosurface> || std::is_same_v<S, Parametric>;
 
 }  // namespace
 
@@ -417,6 +418,8 @@ struct HitsOf {
     void operator()(const Text& s) const { textHits(s, ray, lo, hi, hits); }
     void operator()(const Polynomial& s) const { polynomialHits(s, ray, lo, hi, hits); }
     void operator()(const Blob& s) const { blobHits(s, ray, lo, hi, hits); }
+    void operator()(const Superellipsoid& s) const { superellipsoidHits(s, ray, lo, hi, hits); }
+    void operator()(const JuliaFractal& s) const { juliaFractalHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -478,6 +481,8 @@ struct InsideOf {
     bool operator()(const Text& s) const { return textInside(s, p); }
     bool operator()(const Polynomial& s) const { return polynomialInside(s, p); }
     bool operator()(const Blob& s) const { return blobInside(s, p); }
+    bool operator()(const Superellipsoid& s) const { return superellipsoidInside(s, p); }
+    bool operator()(const JuliaFractal& s) const { return juliaFractalInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };

@@ -24,6 +24,8 @@ add_executable(povtrace_unit_tests
   text_test.cpp
   polynomial_surface_test.cpp
   blob_surface_test.cpp
+  superellipsoid_test.cpp
+  julia_fractal_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_texture povtrace_options
   povtrace_app GTest::gtest_main)
