@@ -289,7 +289,7 @@ TEST(Renderable, PrimitivesMeshesAndCsgOfThem) {
     EXPECT_TRUE(renderable(object(Box{})));
     EXPECT_TRUE(renderable(csg(CsgKind::Difference, {object(Box{}), object(Sphere{})})));
     EXPECT_TRUE(renderable(object(Mesh{})));
-    EXPECT_FALSE(renderable(csg(CsgKind::Union, {object(Box{}), object(Superellipsoid{})})));
+    EXPECT_FALSE(renderable(csg(CsgKind::Union, {object(Box{}), object(Parametric{})})));
     EXPECT_TRUE(fullyIntersectable(object(Mesh{})));
 }
 
