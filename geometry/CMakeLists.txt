@@ -3,6 +3,8 @@
 add_library(povtrace_geometry STATIC
   roots.cpp
   shape_hits.cpp
+  container.cpp
+  isosurface_hits.cpp
   intersect.cpp
   bounds.cpp
   kd_tree.cpp

@@ -1,6 +1,7 @@
 #include "geometry/shape_hits.h"
 
 #include "geometry/roots.h"
+#include "geometry/isosurface_hits.h"
 #include "geometry/kd_tree.h"
 #include "geometry/statistics.h"
 
@@ -368,7 +369,8 @@ bool hasSurface(const Shape& shape) {
            std::holds_alternative<Cone>(shape) || std::holds_alternative<Disc>(shape) ||
            std::holds_alternative<Torus>(shape) || std::holds_alternative<Triangle>(shape) ||
            std::holds_alternative<SmoothTriangle>(shape) || std::holds_alternative<Polygon>(shape) ||
-           std::holds_alternative<Quadric>(shape) || std::holds_alternative<Mesh>(shape);
+           std::holds_alternative<Quadric>(shape) || std::holds_alternative<Mesh>(shape) ||
+           (std::holds_alternative<Isosurface>(shape) && isosurfaceDrawable(std::get<Isosurface>(shape)));
 }
 
 namespace {
@@ -395,6 +397,7 @@ struct HitsOf {
     void operator()(const Polygon& s) const { polygonHits(s, ray, lo, hi, hits); }
     void operator()(const Quadric& s) const { quadricHits(s, ray, lo, hi, hits); }
     void operator()(const Mesh& s) const { meshHits(s, ray, lo, hi, hits); }
+    void operator()(const Isosurface& s) const { isosurfaceHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -444,6 +447,7 @@ struct InsideOf {
     bool operator()(const Torus& s) const { return torusInside(s, p); }
     bool operator()(const Quadric& s) const { return quadricValue(s, p) < 0; }
     bool operator()(const Mesh& s) const { return meshInside(s, p); }
+    bool operator()(const Isosurface& s) const { return isosurfaceInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };

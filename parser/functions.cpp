@@ -706,8 +706,7 @@ Value Parser::callFunction(const Token& name, const Value& value) {
         throw SceneError(name.location, "'" + name.text +
                                             "' is built on a pattern or pigment, and evaluating those in functions is "
                                             "not supported yet");
-    FunctionContext context;
-    context.noiseGenerator = scene_.globals.noiseGenerator.value_or(scene_.languageVersion < 3.5 ? 1 : 2);
+    const FunctionContext context = currentFunctionContext();
     if (function) return Value((*function)->evaluate(arguments, context));
     double result[5] = {};
     (*vector)->evaluate(arguments, result, context);

@@ -44,7 +44,14 @@ ParseResult Parser::run() {
         throw SceneError(controls_.back().opened,
                          std::string("this ") + names[int(controls_.back().kind)] + " has no #end");
     }
+    *shapeFunctionContext_ = currentFunctionContext();
     return {std::move(scene_), std::move(warnings_)};
+}
+
+FunctionContext Parser::currentFunctionContext() const {
+    FunctionContext context;
+    context.noiseGenerator = scene_.globals.noiseGenerator.value_or(scene_.languageVersion < 3.5 ? 1 : 2);
+    return context;
 }
 
 // ---------------------------------------------------------------------------------------------------

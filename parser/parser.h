@@ -11,6 +11,7 @@
 #include "parser/symbols.h"
 #include "parser/token_stream.h"
 #include "parser/value.h"
+#include "scene/function.h"
 #include "scene/scene.h"
 
 #include <filesystem>
@@ -347,6 +348,11 @@ private:
     // > 0 while reading what is reported where it is used, not where it is declared (a pattern
     // function's pattern: functions.inc declares dozens that scenes never call).
     int deferredReports_ = 0;
+    // What isosurface functions read of the scene while rendering; run() sets it from the final
+    // global_settings.
+    std::shared_ptr<FunctionContext> shapeFunctionContext_ = std::make_shared<FunctionContext>();
+    // The noise generator functions use: global_settings' or the language version's default.
+    FunctionContext currentFunctionContext() const;
     // Files opened by #fopen, by handle name. A file being read is lexed like scene text.
     struct OpenFile {
         std::filesystem::path path;

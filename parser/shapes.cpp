@@ -862,7 +862,7 @@ Shape Parser::parseMesh2() {
 }
 
 // ---------------------------------------------------------------------------------------------------
-// Shapes defined by functions. Their function { } blocks are read and not modelled yet.
+// Shapes defined by functions. The parametric's function { } blocks are read and not modelled yet.
 
 void Parser::skipFunctionBlock() {
     const Token keyword = take();
@@ -899,7 +899,11 @@ Container Parser::parseContainer() {
 Shape Parser::parseIsosurface() {
     beginShape();
     Isosurface iso;
-    skipFunctionBlock();
+    const SourceLocation where = peek().location;
+    if (!peek().is(Keyword::Function)) unexpected(peek(), "'function'");
+    iso.function = parseFloatFunction();
+    // POV-Ray's limit on the crossings one ray looks for.
+    constexpr int kMostTraces = 10;
     for (;;) {
         const Token& token = peek();
         if (token.is(Keyword::ContainedBy)) iso.containedBy = parseContainer();
@@ -916,9 +920,39 @@ Shape Parser::parseIsosurface() {
             iso.evaluate = e;
         } else if (accept(Keyword::Open)) iso.open = true;
         else if (accept(Keyword::MaxTrace)) iso.maxTrace = int(parseFloat());
-        else if (accept(Keyword::AllIntersections)) iso.allIntersections = true;
+        else if (accept(Keyword::AllIntersections)) iso.maxTrace = kMostTraces;
         else break;
     }
+    // POV-Ray's repairs, with its warnings.
+    if (iso.accuracy <= 0) {
+        warn(where, "Isosurface 'accuracy' is not positive. Using 0.001 (default).");
+        iso.accuracy = 0.001;
+    }
+    if (iso.maxGradient <= 0) {
+        warn(where, "Isosurface 'max_gradient' is not positive. Using 1.1 (default).");
+        iso.maxGradient = 1.1;
+    }
+    if (iso.maxTrace > kMostTraces) {
+        warn(where, "Isosurface 'max_trace' exceeds maximum of 10. Using maximum.");
+        iso.maxTrace = kMostTraces;
+    }
+    if (iso.maxTrace < 1) {
+        warn(where, "Isosurface 'max_trace' is not positive. Using 1 (default).");
+        iso.maxTrace = 1;
+    }
+    // The box's corners in order: the intersection takes corner1 as the low one.
+    if (!iso.containedBy.sphere) {
+        const glm::dvec3 low = glm::min(iso.containedBy.corner1, iso.containedBy.corner2);
+        iso.containedBy.corner2 = glm::max(iso.containedBy.corner1, iso.containedBy.corner2);
+        iso.containedBy.corner1 = low;
+    }
+    if (iso.evaluate) {
+        iso.adaptedGradient = std::make_shared<AdaptedGradient>();
+        iso.adaptedGradient->value = iso.maxGradient;
+    }
+    // trace() during parsing sees the settings so far; run() puts in the final ones.
+    *shapeFunctionContext_ = currentFunctionContext();
+    iso.context = shapeFunctionContext_;
     return iso;
 }
 

@@ -1,15 +1,20 @@
 #pragma once
 // The shapes POV-Ray finds by evaluating functions: isosurface, parametric and julia_fractal.
-// Their functions themselves are not held yet (user functions come with the function module); every
-// other parameter is, with POV-Ray 3.7's defaults.
+// The isosurface holds its compiled function; the parametric's three functions are not held yet.
+// Every other parameter is, with POV-Ray 3.7's defaults.
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <atomic>
+#include <memory>
 #include <optional>
 
 namespace povtrace {
+
+class Function;
+struct FunctionContext;
 
 // contained_by { box { A, B } } or contained_by { sphere { C, R } }.
 struct Container {
@@ -19,16 +24,32 @@ struct Container {
     double radius = 1.0;
 };
 
+// The max_gradient that `evaluate` has raised while rendering, shared by the rendering threads and by
+// the copies of one isosurface: each ray starts from it, and it only grows (as POV-Ray's does; which
+// rays see which value depends on the order they are traced in, there as here).
+struct AdaptedGradient {
+    std::atomic<double> value{0.0};
+    void raise(double to) {
+        double now = value.load(std::memory_order_relaxed);
+        while (now < to && !value.compare_exchange_weak(now, to, std::memory_order_relaxed)) {}
+    }
+};
+
 struct Isosurface {
+    // The surface is where function(x, y, z) = threshold; the inside is where it is below.
+    std::shared_ptr<const Function> function;
+    // What the function reads of the scene (the noise generator). Shared with the parser, which
+    // fills it in at the end of the scene, since global_settings may come after the shape.
+    std::shared_ptr<const FunctionContext> context;
     Container containedBy;
     double threshold = 0.0;
     double accuracy = 0.001;
     double maxGradient = 1.1;
     // evaluate P0, P1, P2: adapt max_gradient while rendering.
     std::optional<glm::dvec3> evaluate;
+    std::shared_ptr<AdaptedGradient> adaptedGradient;  // with evaluate: starts at max_gradient
     bool open = false;  // the container's surface is not drawn
-    int maxTrace = 1;
-    bool allIntersections = false;
+    int maxTrace = 1;  // how many surface crossings one ray looks for; all_intersections sets 10
 };
 
 struct Parametric {

@@ -15,6 +15,7 @@ add_executable(povtrace_unit_tests
   pattern_test.cpp
   normal_perturbation_test.cpp
   atmosphere_test.cpp
+  isosurface_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_texture povtrace_options
   povtrace_app GTest::gtest_main)
