@@ -579,7 +579,10 @@ Value Parser::parseObjectQuery() {
         expect(TokenKind::Comma, "after the object");
         const glm::dvec3 start = parseVector();
         expect(TokenKind::Comma, "after the starting point");
-        const glm::dvec3 direction = parseVector();
+        glm::dvec3 direction = parseVector();
+        // As POV-Ray: a unit direction, so that the minimum distance and an isosurface's accuracy are
+        // lengths in the scene.
+        if (const double length = glm::length(direction); length > 0) direction /= length;
         // A miss gives <0,0,0>, and sets the normal to <0,0,0> too.
         glm::dvec3 point(0.0), normal(0.0);
         if (const auto hit = nearestHit(*object, Ray{start, direction}, kTraceMinimumDistance, INFINITY)) {
