@@ -12,6 +12,8 @@ add_library(povtrace_geometry STATIC
   blob_surface.cpp
   shape_hits.cpp
   height_field_hits.cpp
+  container.cpp
+  isosurface_hits.cpp
   intersect.cpp
   bounds.cpp
   kd_tree.cpp

@@ -2,6 +2,7 @@
 
 #include "geometry/blob_surface.h"
 #include "geometry/height_field_hits.h"
+#include "geometry/isosurface_hits.h"
 #include "geometry/julia_fractal_hits.h"
 #include "geometry/kd_tree.h"
 #include "geometry/lathe.h"
@@ -379,11 +380,12 @@ namespace {
 template <typename S>
 constexpr bool kNoSurfaceYet =
     std::is_same_v<S, Csg> || std::is_same_v<S, BicubicPatch> || std::is_same_v<S, Ovus> ||
-    std::is_same_v<S, SphereSweep> || std::is_same_v<S, Isosurface> || std::is_same_v<S, Parametric>;
+    std::is_same_v<S, SphereSweep> || std::is_same_v<S, Parametric>;
 
 }  // namespace
 
 bool hasSurface(const Shape& shape) {
+    if (const auto* isosurface = std::get_if<Isosurface>(&shape)) return isosurfaceDrawable(*isosurface);
     return std::visit([](const auto& s) { return !kNoSurfaceYet<std::decay_t<decltype(s)>>; }, shape);
 }
 
@@ -420,6 +422,7 @@ struct HitsOf {
     void operator()(const Blob& s) const { blobHits(s, ray, lo, hi, hits); }
     void operator()(const Superellipsoid& s) const { superellipsoidHits(s, ray, lo, hi, hits); }
     void operator()(const JuliaFractal& s) const { juliaFractalHits(s, ray, lo, hi, hits); }
+    void operator()(const Isosurface& s) const { isosurfaceHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -483,6 +486,7 @@ struct InsideOf {
     bool operator()(const Blob& s) const { return blobInside(s, p); }
     bool operator()(const Superellipsoid& s) const { return superellipsoidInside(s, p); }
     bool operator()(const JuliaFractal& s) const { return juliaFractalInside(s, p); }
+    bool operator()(const Isosurface& s) const { return isosurfaceInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };

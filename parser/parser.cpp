@@ -45,6 +45,7 @@ ParseResult Parser::run() {
         throw SceneError(controls_.back().opened,
                          std::string("this ") + names[int(controls_.back().kind)] + " has no #end");
     }
+    *shapeFunctionContext_ = functionContext();
     return {std::move(scene_), std::move(warnings_)};
 }
 
