@@ -1,5 +1,6 @@
 #include "geometry/shape_hits.h"
 
+#include "geometry/bicubic_patch_hits.h"
 #include "geometry/blob_surface.h"
 #include "geometry/height_field_hits.h"
 #include "geometry/julia_fractal_hits.h"
@@ -378,7 +379,7 @@ namespace {
 // primitive has a surface.
 template <typename S>
 constexpr bool kNoSurfaceYet =
-    std::is_same_v<S, Csg> || std::is_same_v<S, BicubicPatch> || std::is_same_v<S, Ovus> ||
+    std::is_same_v<S, Csg> || std::is_same_v<S, Ovus> ||
     std::is_same_v<S, SphereSweep> || std::is_same_v<S, Isosurface> || std::is_same_v<S, Parametric>;
 
 }  // namespace
@@ -420,6 +421,7 @@ struct HitsOf {
     void operator()(const Blob& s) const { blobHits(s, ray, lo, hi, hits); }
     void operator()(const Superellipsoid& s) const { superellipsoidHits(s, ray, lo, hi, hits); }
     void operator()(const JuliaFractal& s) const { juliaFractalHits(s, ray, lo, hi, hits); }
+    void operator()(const BicubicPatch& s) const { bicubicPatchHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
