@@ -6,6 +6,7 @@
 #include "geometry/julia_fractal_hits.h"
 #include "geometry/kd_tree.h"
 #include "geometry/lathe.h"
+#include "geometry/ovus_hits.h"
 #include "geometry/polynomial_surface.h"
 #include "geometry/prism.h"
 #include "geometry/roots.h"
@@ -379,8 +380,8 @@ namespace {
 // primitive has a surface.
 template <typename S>
 constexpr bool kNoSurfaceYet =
-    std::is_same_v<S, Csg> || std::is_same_v<S, Ovus> ||
-    std::is_same_v<S, SphereSweep> || std::is_same_v<S, Isosurface> || std::is_same_v<S, Parametric>;
+    std::is_same_v<S, Csg> || std::is_same_v<S, SphereSweep> || std::is_same_v<S, Isosurface> ||
+    std::is_same_v<S, Parametric>;
 
 }  // namespace
 
@@ -422,6 +423,7 @@ struct HitsOf {
     void operator()(const Superellipsoid& s) const { superellipsoidHits(s, ray, lo, hi, hits); }
     void operator()(const JuliaFractal& s) const { juliaFractalHits(s, ray, lo, hi, hits); }
     void operator()(const BicubicPatch& s) const { bicubicPatchHits(s, ray, lo, hi, hits); }
+    void operator()(const Ovus& s) const { ovusHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -485,6 +487,7 @@ struct InsideOf {
     bool operator()(const Blob& s) const { return blobInside(s, p); }
     bool operator()(const Superellipsoid& s) const { return superellipsoidInside(s, p); }
     bool operator()(const JuliaFractal& s) const { return juliaFractalInside(s, p); }
+    bool operator()(const Ovus& s) const { return ovusInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };
