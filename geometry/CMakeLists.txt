@@ -23,6 +23,7 @@ add_library(povtrace_geometry STATIC
   julia_fractal_hits.cpp
   bicubic_patch_hits.cpp
   ovus_hits.cpp
+  sphere_sweep_hits.cpp
 )
 target_include_directories(povtrace_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povtrace_geometry PUBLIC povtrace_scene PRIVATE TBB::tbb)

@@ -273,7 +273,10 @@ Box3 shapeBox(const Shape& shape, const Transform& t) {
     }
     if (const auto* s = std::get_if<SphereSweep>(&shape)) {
         Box3 box;
-        for (const auto& sphere : s->spheres) box.include(Box3{sphere.center - sphere.radius, sphere.center + sphere.radius});
+        // A Catmull-Rom spline may swing beyond its spheres: POV-Ray gives it twice their radii.
+        const double reach = s->kind == SweepKind::CubicSpline ? 2.0 : 1.0;
+        for (const auto& sphere : s->spheres)
+            box.include(Box3{sphere.center - reach * sphere.radius, sphere.center + reach * sphere.radius});
         return transformed(box, t);
     }
     if (const auto* s = std::get_if<Isosurface>(&shape)) return transformed(containerBox(s->containedBy), t);

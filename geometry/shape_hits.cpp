@@ -11,6 +11,7 @@
 #include "geometry/prism.h"
 #include "geometry/roots.h"
 #include "geometry/sor.h"
+#include "geometry/sphere_sweep_hits.h"
 #include "geometry/statistics.h"
 #include "geometry/superellipsoid_hits.h"
 #include "geometry/text.h"
@@ -380,8 +381,7 @@ namespace {
 // primitive has a surface.
 template <typename S>
 constexpr bool kNoSurfaceYet =
-    std::is_same_v<S, Csg> || std::is_same_v<S, SphereSweep> || std::is_same_v<S, Isosurface> ||
-    std::is_same_v<S, Parametric>;
+    std::is_same_v<S, Csg> || std::is_same_v<S, Isosurface> || std::is_same_v<S, Parametric>;
 
 }  // namespace
 
@@ -424,6 +424,7 @@ struct HitsOf {
     void operator()(const JuliaFractal& s) const { juliaFractalHits(s, ray, lo, hi, hits); }
     void operator()(const BicubicPatch& s) const { bicubicPatchHits(s, ray, lo, hi, hits); }
     void operator()(const Ovus& s) const { ovusHits(s, ray, lo, hi, hits); }
+    void operator()(const SphereSweep& s) const { sphereSweepHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -488,6 +489,7 @@ struct InsideOf {
     bool operator()(const Superellipsoid& s) const { return superellipsoidInside(s, p); }
     bool operator()(const JuliaFractal& s) const { return juliaFractalInside(s, p); }
     bool operator()(const Ovus& s) const { return ovusInside(s, p); }
+    bool operator()(const SphereSweep& s) const { return sphereSweepInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };

@@ -27,6 +27,7 @@ add_executable(povtrace_unit_tests
   superellipsoid_test.cpp
   bicubic_patch_test.cpp
   ovus_test.cpp
+  sphere_sweep_test.cpp
   julia_fractal_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_texture povtrace_options
