@@ -189,6 +189,10 @@ void Parser::placeShape(SceneObject& object, const Transform& step, Keyword kind
                 if (box->minimum[axis] > box->maximum[axis]) std::swap(box->minimum[axis], box->maximum[axis]);
             folded = true;
         }
+    } else if (auto* patch = std::get_if<BicubicPatch>(&object.shape); patch && object.transform.isIdentity()) {
+        // POV-Ray moves a patch's control points, so its flatness is measured as the patch is drawn.
+        for (glm::dvec3& point : patch->points) point = step.point(point);
+        folded = true;
     }
     if (!folded) {
         object.transform = object.transform.then(step);

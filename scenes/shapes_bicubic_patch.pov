@@ -1,5 +1,6 @@
 // Bicubic patches: a saddle subdivided by steps alone (type 0), a wave subdivided to flatness
-// (type 1) and moved, and a coarse bump whose two triangles per piece show, all casting shadows.
+// (type 1) and moved, and a bump scaled unevenly whose flatness is measured as it is drawn, its
+// coarse triangles showing; all casting shadows.
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { location <0, 4, -9> look_at <0, 0.8, 0> angle 50 }
@@ -21,10 +22,10 @@ bicubic_patch { type 1 flatness 0.05 u_steps 4 v_steps 4
   texture { pigment { checker color rgb <0.3, 0.7, 1> color rgb 1 scale 0.5 } finish { specular 0.4 } }
   rotate <-30, 20, 0> translate <0.2, 0.5, 0>
 }
-bicubic_patch { type 1 flatness 0 u_steps 1 v_steps 2
-  <0, 0, 0>, <1, 0, 0>, <2, 0, 0>, <3, 0, 0>,
-  <0, 0, 1>, <1, 3, 1>, <2, 3, 1>, <3, 0, 1>,
-  <0, 0, 2>, <1, 3, 2>, <2, 3, 2>, <3, 0, 2>,
-  <0, 0, 3>, <1, 0, 3>, <2, 0, 3>, <3, 0, 3>
-  texture { Tex } translate <2.5, 0.01, -2>
+bicubic_patch { type 1 flatness 0.8 u_steps 4 v_steps 4
+  <0, 0, 0>, <0.5, 0, 0>, <1, 0, 0>, <1.5, 0, 0>,
+  <0, 0, 0.5>, <0.5, 1.5, 0.5>, <1, 1.5, 0.5>, <1.5, 0, 0.5>,
+  <0, 0, 1>, <0.5, 1.5, 1>, <1, 1.5, 1>, <1.5, 0, 1>,
+  <0, 0, 1.5>, <0.5, 0, 1.5>, <1, 0, 1.5>, <1.5, 0, 1.5>
+  texture { Tex } scale <2, 1.5, 2> translate <0.8, 0.01, -3.6>
 }
