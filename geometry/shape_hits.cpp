@@ -1,15 +1,18 @@
 #include "geometry/shape_hits.h"
 
+#include "geometry/bicubic_patch_hits.h"
 #include "geometry/blob_surface.h"
 #include "geometry/height_field_hits.h"
 #include "geometry/isosurface_hits.h"
 #include "geometry/julia_fractal_hits.h"
 #include "geometry/kd_tree.h"
 #include "geometry/lathe.h"
+#include "geometry/ovus_hits.h"
 #include "geometry/polynomial_surface.h"
 #include "geometry/prism.h"
 #include "geometry/roots.h"
 #include "geometry/sor.h"
+#include "geometry/sphere_sweep_hits.h"
 #include "geometry/statistics.h"
 #include "geometry/superellipsoid_hits.h"
 #include "geometry/text.h"
@@ -379,8 +382,7 @@ namespace {
 // primitive has a surface.
 template <typename S>
 constexpr bool kNoSurfaceYet =
-    std::is_same_v<S, Csg> || std::is_same_v<S, BicubicPatch> || std::is_same_v<S, Ovus> ||
-    std::is_same_v<S, SphereSweep> || std::is_same_v<S, Parametric>;
+    std::is_same_v<S, Csg> || std::is_same_v<S, Parametric>;
 
 }  // namespace
 
@@ -423,6 +425,9 @@ struct HitsOf {
     void operator()(const Superellipsoid& s) const { superellipsoidHits(s, ray, lo, hi, hits); }
     void operator()(const JuliaFractal& s) const { juliaFractalHits(s, ray, lo, hi, hits); }
     void operator()(const Isosurface& s) const { isosurfaceHits(s, ray, lo, hi, hits); }
+    void operator()(const BicubicPatch& s) const { bicubicPatchHits(s, ray, lo, hi, hits); }
+    void operator()(const Ovus& s) const { ovusHits(s, ray, lo, hi, hits); }
+    void operator()(const SphereSweep& s) const { sphereSweepHits(s, ray, lo, hi, hits); }
     template <typename Other>
     void operator()(const Other&) const {}
 };
@@ -487,6 +492,8 @@ struct InsideOf {
     bool operator()(const Superellipsoid& s) const { return superellipsoidInside(s, p); }
     bool operator()(const JuliaFractal& s) const { return juliaFractalInside(s, p); }
     bool operator()(const Isosurface& s) const { return isosurfaceInside(s, p); }
+    bool operator()(const Ovus& s) const { return ovusInside(s, p); }
+    bool operator()(const SphereSweep& s) const { return sphereSweepInside(s, p); }
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };

@@ -25,6 +25,9 @@ add_executable(povtrace_unit_tests
   polynomial_surface_test.cpp
   blob_surface_test.cpp
   superellipsoid_test.cpp
+  bicubic_patch_test.cpp
+  ovus_test.cpp
+  sphere_sweep_test.cpp
   julia_fractal_test.cpp
   isosurface_test.cpp
 )
