@@ -53,12 +53,12 @@ struct TextureBlend {
     const Texture* current = nullptr;
     double currentWeight = 1.0;
 };
-TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, glm::dvec3& local) {
+TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface, glm::dvec3& local) {
     local = patternPoint(texture.pattern, point);
     const auto& entries = texture.map.entries;
     TextureBlend blend;
     if (entries.empty()) return blend;
-    const double value = patternValue(texture.pattern, local);
+    const double value = patternValue(texture.pattern, local, {}, &surface);
     const auto neighbours = blendNeighbours(entries, value);
     blend.current = entries[neighbours.second].item.get();
     if (neighbours.first != neighbours.second) {
@@ -329,7 +329,7 @@ Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& 
                                       std::vector<std::optional<glm::dvec3>>& lightCache) const {
     if (texture.isPlain()) return litLayers(texture, point, rawNormal, ray, hit, weight, state, lightCache);
     glm::dvec3 local;
-    const TextureBlend blend = blendAt(texture, point, local);
+    const TextureBlend blend = blendAt(texture, point, {ray.at(hit.distance), rawNormal, ray.direction}, local);
     if (!blend.current) return {};
     Radiance r = textureColor(*blend.current, local, rawNormal, ray, hit, weight, state, lightCache);
     if (!blend.previous) return r;
@@ -356,12 +356,14 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
     double clearness = 1.0;
     const std::vector<const Texture*> layers = layersTopFirst(texture);
     glm::dvec3 topNormal = rawNormal;
+    const SurfacePoint surface{ray.at(hit.distance), rawNormal, ray.direction};
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
         const Finish& finish = layer->finish;
         const glm::dvec3 normal = layer->normal ? perturbedNormal(*layer->normal, point, rawNormal, lookup_) : rawNormal;
         if (layer == layers.front()) topNormal = normal;
-        const Color pigment = pigmentColor(layer->pigment, point, lookup_);
+        // As in POV-Ray, slope and aoi read the unperturbed normal, whatever the layer's normal does.
+        const Color pigment = pigmentColor(layer->pigment, point, lookup_, &surface);
 
         const double cosIncidence = -glm::dot(ray.direction, normal);
         Reflectivity reflection = reflectivity(finish.reflection, cosIncidence, relativeIor(state, appearance.interior),
@@ -544,9 +546,11 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
         const bool fromInside = glm::dot(hit.normal, ray.direction) > 0.0;
         const glm::dvec3 point = ray.at(hit.distance);
         const WeightedTextures textures = texturesAt(hit, point, fromInside);
+        // POV-Ray turns the normal to face the shadow ray here too, for slope and aoi.
+        const SurfacePoint surface{point, fromInside ? -hit.normal : hit.normal, ray.direction};
         glm::dvec3 sum(0.0);
         for (int i = 0; i < textures.count; ++i)
-            sum += double(textures.weights[i]) * shadowFilter(*textures.textures[i], point, hit, interiors);
+            sum += double(textures.weights[i]) * shadowFilter(*textures.textures[i], point, surface, hit, interiors);
         return sum;
     };
     threadStatistics().countRay(RayKind::Shadow);
@@ -592,18 +596,19 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     }
 }
 
-glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point, const Hit& hit,
-                                const Interiors& interiors) const {
+glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                                const Hit& hit, const Interiors& interiors) const {
     if (!texture.isPlain()) {
         glm::dvec3 local;
-        const TextureBlend blend = blendAt(texture, point, local);
+        const TextureBlend blend = blendAt(texture, point, surface, local);
         if (!blend.current) return glm::dvec3(0.0);
-        const glm::dvec3 f = shadowFilter(*blend.current, local, hit, interiors);
+        const glm::dvec3 f = shadowFilter(*blend.current, local, surface, hit, interiors);
         if (!blend.previous) return f;
-        return blend.currentWeight * f + (1.0 - blend.currentWeight) * shadowFilter(*blend.previous, local, hit, interiors);
+        return blend.currentWeight * f +
+               (1.0 - blend.currentWeight) * shadowFilter(*blend.previous, local, surface, hit, interiors);
     }
     glm::dvec3 through(1.0);
-    for (const Texture* layer : layersTopFirst(texture)) through *= transmittance(pigmentColor(layer->pigment, point, lookup_));
+    for (const Texture* layer : layersTopFirst(texture)) through *= transmittance(pigmentColor(layer->pigment, point, lookup_, &surface));
     const Interior* interior = appearances_.of(hit.primitive).interior;
     if (interiors.contains(interior)) through *= interiorFade(*interior, hit.distance, true);
     return through;

@@ -12,6 +12,7 @@
 #include "render/object_index.h"
 #include "scene/scene.h"
 #include "texture/lookup_settings.h"
+#include "texture/surface_point.h"
 
 #include <glm/vec4.hpp>
 
@@ -127,8 +128,9 @@ private:
     glm::dvec3 areaShadow(const LightSource& light, const glm::dvec3& point, const glm::dvec3& color,
                           const RayState& state) const;
     // How much light the surface at the hit lets through (per channel) and the interiors after it.
-    glm::dvec3 shadowFilter(const Texture& texture, const glm::dvec3& point, const Hit& hit,
-                            const Interiors& interiors) const;
+    // `surface` is the hit as slope and aoi see it (world space, the normal facing the shadow ray).
+    glm::dvec3 shadowFilter(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                            const Hit& hit, const Interiors& interiors) const;
 
     const Scene& scene_;
     Appearances appearances_;

@@ -5,6 +5,7 @@
 
 #include "lexer/source.h"
 #include "parser/parser.h"
+#include "texture/normal_perturbation.h"
 #include "texture/pattern_value.h"
 #include "texture/warps.h"
 #include "texture/waveforms.h"
@@ -102,8 +103,9 @@ TEST(Waveforms, MatchPovRay) {
 TEST(PatternValue, ReportsWhatCannotBeLookedUp) {
     EXPECT_EQ(unevaluatedPart(makePattern(PatternKind::Bozo)), "");
     EXPECT_EQ(unevaluatedPart(makePattern(PatternKind::Plain)), "");
-    // slope and aoi need the surface, which the renderer does not pass yet.
-    EXPECT_EQ(unevaluatedPart(makePattern(PatternKind::Slope)), "slope");
+    // slope and aoi read the surface, which the renderer passes to pigments and texture maps.
+    EXPECT_EQ(unevaluatedPart(makePattern(PatternKind::Slope)), "");
+    EXPECT_EQ(unevaluatedPart(makePattern(PatternKind::Aoi)), "");
 }
 
 TEST(PatternValue, SurfacePatternsReadTheSurface) {
@@ -118,6 +120,37 @@ TEST(PatternValue, SurfacePatternsReadTheSurface) {
     slope.slope.slope = glm::dvec3(0, 1, 0);
     slope.frequency = 0.0;
     EXPECT_DOUBLE_EQ(patternValue(slope, glm::dvec3(0.0), {}, &grazing), 1.0 - 1e-10);  // facing up: the top
+}
+
+TEST(PatternValue, AoiIsTheAngleToTheRayOverPi) {
+    Pattern aoi = makePattern(PatternKind::Aoi);
+    aoi.frequency = 0.0;
+    // A ray 60 degrees off the normal's opposite: cos = -1/2, the angle 2 pi / 3.
+    const SurfacePoint oblique{glm::dvec3(0.0), glm::dvec3(0, 1, 0), glm::dvec3(0, -0.5, std::sqrt(3.0) / 2)};
+    EXPECT_NEAR(patternValue(aoi, glm::dvec3(0.0), {}, &oblique), 2.0 / 3.0, 1e-12);
+}
+
+TEST(PatternValue, SlopeWithAltitudeSharesByTheDirectionsLengths) {
+    Pattern slope = makePattern(PatternKind::Slope);
+    slope.frequency = 0.0;
+    slope.slope.slope = glm::dvec3(0, 1, 0);     // length 1: a third of the value
+    slope.slope.altitude = glm::dvec3(0, 2, 0);  // length 2: two thirds
+    // A vertical wall: the normal is level, half way up the slope's range.
+    const SurfacePoint wall{glm::dvec3(0.0), glm::dvec3(1, 0, 0), glm::dvec3(-1, 0, 0)};
+    EXPECT_NEAR(patternValue(slope, glm::dvec3(0, 0.3, 0), {}, &wall), 0.5 / 3 + 0.3 * 2 / 3, 1e-12);
+    // With ranges: the slope's 0.5 within [0.25, 0.75] is 0.5; the height 0.3 within [-1, 1] is 0.65.
+    slope.slope.slopeRange = {0.25, 0.75};
+    slope.slope.altitudeRange = {-1.0, 1.0};
+    EXPECT_NEAR(patternValue(slope, glm::dvec3(0, 0.3, 0), {}, &wall), 0.5 / 3 + 0.65 * 2 / 3, 1e-12);
+}
+
+TEST(PatternValue, NormalsStillReportSlope) {
+    // The normal perturbation looks patterns up without the surface.
+    Normal normal;
+    normal.pattern = makePattern(PatternKind::Slope);
+    EXPECT_EQ(unevaluatedPart(normal), "slope");
+    normal.pattern = makePattern(PatternKind::Bozo);
+    EXPECT_EQ(unevaluatedPart(normal), "");
 }
 
 }  // namespace

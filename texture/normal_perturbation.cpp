@@ -118,9 +118,13 @@ glm::dvec3 bend(const Normal& normal, const glm::dvec3& local, glm::dvec3 n, con
     return n;
 }
 
+bool readsSurface(PatternKind kind) { return kind == PatternKind::Slope || kind == PatternKind::Aoi; }
+
 }  // namespace
 
 std::string unevaluatedPart(const Normal& normal) {
+    // The perturbation looks its patterns up without the surface, which slope and aoi read.
+    if (readsSurface(normal.pattern.kind)) return patternName(normal.pattern.kind);
     if (const auto* map = std::get_if<NormalMap>(&normal.map)) {
         if (std::string part = unevaluatedPart(normal.pattern); !part.empty()) return part;
         for (const auto& entry : map->entries)

@@ -110,8 +110,6 @@ std::string unevaluatedPart(const Pattern& pattern) {
         return unevaluatedPart(*pattern.pigment);
     case PatternKind::ImagePattern: return unevaluatedPart(pattern.image);
     case PatternKind::DensityFile: return pattern.densityGrid ? "" : "density_file";
-    // Evaluated when pigmentColor is given the surface, which the renderer does not pass yet.
-    case PatternKind::Slope: case PatternKind::Aoi: return patternName(pattern.kind);
     default: return {};
     }
 }
