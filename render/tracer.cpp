@@ -356,6 +356,8 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
     double clearness = 1.0;
     const std::vector<const Texture*> layers = layersTopFirst(texture);
     glm::dvec3 topNormal = rawNormal;
+    // `point` is where the patterns are looked up (in a texture map's entry, in the map's space);
+    // light, shadows and the rays onwards start from the hit itself, as in POV-Ray.
     const SurfacePoint surface{ray.at(hit.distance), rawNormal, ray.direction};
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
@@ -377,7 +379,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
         own += pigment.rgb * finish.emission * layerOpacity;
         if (finish.diffuse != 0.0 || finish.backsideDiffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0) {
             for (std::size_t i = 0; i < scene_.lights.size(); ++i)
-                own += lightContribution(i, finish, point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
+                own += lightContribution(i, finish, surface.point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
                                          lightCache);
         }
         result.rgb += own * filter;
@@ -391,7 +393,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
     if (clearness > adcBailout) {
         const Interior* interior = appearance.interior;
         const double throughWeight = weight * brightest(glm::abs(filter));
-        const Radiance through = refract(layers.front()->finish, interior, point, ray, topNormal, rawNormal,
+        const Radiance through = refract(layers.front()->finish, interior, surface.point, ray, topNormal, rawNormal,
                                          throughWeight, state, totalReflection);
         glm::dvec3 fade(1.0);
         if (state.interiors.contains(interior)) fade = interiorFade(*interior, hit.distance, false);
@@ -407,7 +409,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
         if (totalReflection && glm::all(glm::lessThanEqual(glm::abs(topNormal - layer.normal), glm::dvec3(kEpsilon))))
             continue;  // the refraction already reflected along this normal
         if (layer.reflectivity.color == glm::dvec3(0.0)) continue;
-        const Radiance mirrored = reflect(*layer.finish, point, ray, layer.normal, rawNormal, layer.reflectivity.weight, state);
+        const Radiance mirrored = reflect(*layer.finish, surface.point, ray, layer.normal, rawNormal, layer.reflectivity.weight, state);
         const double exponent = layer.finish->reflection.exponent;
         glm::dvec3 seen = mirrored.rgb;
         if (exponent != 1.0) seen = glm::pow(seen, glm::dvec3(1.0 / exponent));
