@@ -640,7 +640,7 @@ void Parser::parseGlobalSettings() {
         case Keyword::NoiseGenerator: globals.noiseGenerator = int(parseFloat()); break;
         case Keyword::MaxIntersections:
         case Keyword::NumberOfWaves:
-        case Keyword::IridWavelength:
+        case Keyword::IridWavelength: globals.iridWavelength = parseColor().rgb; break;
         case Keyword::MmPerUnit:
             parseExpression();  // settings that do not change POV-Ray 3.7's picture, or not yet
             break;

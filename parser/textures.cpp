@@ -1176,7 +1176,7 @@ void Parser::parseFinish(Finish& finish) {
             break;
         case Keyword::Reflection: parseReflection(finish.reflection); break;
         case Keyword::ReflectionExponent: finish.reflection.exponent = parseFloat(); break;
-        case Keyword::Irid: parseIridescence(finish); notRendered(token.location, "finish irid"); break;
+        case Keyword::Irid: parseIridescence(finish); break;
         case Keyword::Subsurface: parseSubsurface(finish); notRendered(token.location, "finish subsurface"); break;
         case Keyword::Ior:
             finish.legacyIor = parseFloat();

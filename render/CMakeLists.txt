@@ -3,6 +3,7 @@ add_library(povtrace_render STATIC
   atmosphere.cpp
   camera_rays.cpp
   finish_terms.cpp
+  iridescence.cpp
   light_ray.cpp
   object_index.cpp
   tracer.cpp

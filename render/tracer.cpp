@@ -7,6 +7,7 @@
 #include "render/camera_rays.h"
 #include "render/finish_terms.h"
 #include "render/gamma.h"
+#include "render/iridescence.h"
 #include "render/light_ray.h"
 #include "texture/blend_search.h"
 #include "texture/normal_perturbation.h"
@@ -447,13 +448,20 @@ glm::dvec3 Tracer::lightContribution(std::size_t lightIndex, const Finish& finis
     const double cosIncidence = glm::dot(normal, toLight.direction);
     glm::dvec3 sum = diffuseTerm(finish, cosIncidence, backside, layerOpacity) * pigment * color;
     // Shadowless (fill) lights make no highlights, and neither does light from behind.
-    if (light.shadowless || backside) return sum;
-    auto highlight = [&](double intensity) {
-        return finish.metallic > 0.0 ? intensity * metallicTint(finish.metallic, cosIncidence, pigment, color)
-                                     : intensity * color;
-    };
-    if (finish.phong > 0.0) sum += highlight(phongTerm(finish, eye.direction, normal, toLight.direction));
-    if (finish.specular > 0.0) sum += highlight(specularTerm(finish, eye.direction, normal, toLight.direction));
+    if (!light.shadowless && !backside) {
+        auto highlight = [&](double intensity) {
+            return finish.metallic > 0.0 ? intensity * metallicTint(finish.metallic, cosIncidence, pigment, color)
+                                         : intensity * color;
+        };
+        if (finish.phong > 0.0) sum += highlight(phongTerm(finish, eye.direction, normal, toLight.direction));
+        if (finish.specular > 0.0) sum += highlight(specularTerm(finish, eye.direction, normal, toLight.direction));
+    }
+    // The film tints the diffuse light and the highlights alike.
+    if (finish.iridescence && finish.iridescence->amount > 0.0) {
+        const Iridescence& irid = *finish.iridescence;
+        sum *= iridFactor(irid, iridFilmThickness(irid, point, lookup_.noiseGenerator), scene_.globals.iridWavelength,
+                          toLight.direction, eye.direction, normal);
+    }
     return sum;
 }
 
@@ -466,7 +474,7 @@ double Tracer::relativeIor(const RayState& state, const Interior* interior) cons
     return interior->ior / inside.innermost()->ior;
 }
 
-Tracer::Radiance Tracer::reflect(const Finish&, const glm::dvec3& point, const Ray& ray, const glm::dvec3& normal,
+Tracer::Radiance Tracer::reflect(const Finish& finish, const glm::dvec3& point, const Ray& ray, const glm::dvec3& normal,
                                  const glm::dvec3& rawNormal, double weight, const RayState& state) const {
     glm::dvec3 direction = ray.direction - 2.0 * glm::dot(ray.direction, normal) * normal;
     // A bumped normal can send the ray into the surface: bend it back out, as POV-Ray does.
@@ -479,7 +487,15 @@ Tracer::Radiance Tracer::reflect(const Finish&, const glm::dvec3& point, const R
     next.image = false;
     next.reflected = true;
     next.alphaBackground = false;
-    return traceRay({point, glm::normalize(direction)}, weight, next, RayKind::Reflected);
+    const Ray mirrored{point, glm::normalize(direction)};
+    Radiance seen = traceRay(mirrored, weight, next, RayKind::Reflected);
+    // The film tints what it mirrors as it tints a light from the mirror direction.
+    if (finish.iridescence && finish.iridescence->amount > 0.0) {
+        const Iridescence& irid = *finish.iridescence;
+        seen.rgb *= iridFactor(irid, iridFilmThickness(irid, point, lookup_.noiseGenerator),
+                               scene_.globals.iridWavelength, mirrored.direction, ray.direction, normal);
+    }
+    return seen;
 }
 
 Tracer::Radiance Tracer::refract(const Finish& finish, const Interior* interior, const glm::dvec3& point, const Ray& ray,

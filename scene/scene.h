@@ -59,6 +59,9 @@ struct GlobalSettings {
     int maxTraceLevel = 5;
     double adcBailout = 1.0 / 255.0;
     std::optional<int> noiseGenerator;  // unset: the default of the scene's language version
+    // irid_wavelength: the wavelengths iridescence uses for red, green and blue, in micrometres.
+    // POV-Ray 3.7 starts from the dominant ones (700, 520, 480 nm), not its documented 0.25, 0.18, 0.14.
+    glm::dvec3 iridWavelength{0.70, 0.52, 0.48};
 };
 
 struct Scene {
