@@ -327,23 +327,39 @@ Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double wei
 
 Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
                                       const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                                      std::vector<std::optional<glm::dvec3>>& lightCache) const {
-    if (texture.isPlain()) return litLayers(texture, point, rawNormal, ray, hit, weight, state, lightCache);
+                                      std::vector<std::optional<glm::dvec3>>& lightCache,
+                                      const EnclosingMaps* maps) const {
+    if (texture.isPlain()) return litLayers(texture, point, rawNormal, ray, hit, weight, state, lightCache, maps);
     glm::dvec3 local;
     const TextureBlend blend = blendAt(texture, point, {ray.at(hit.distance), rawNormal, ray.direction}, local);
     if (!blend.current) return {};
-    Radiance r = textureColor(*blend.current, local, rawNormal, ray, hit, weight, state, lightCache);
+    const EnclosingMaps inner{&texture.pattern, maps};
+    Radiance r = textureColor(*blend.current, local, rawNormal, ray, hit, weight, state, lightCache, &inner);
     if (!blend.previous) return r;
-    const Radiance other = textureColor(*blend.previous, local, rawNormal, ray, hit, weight, state, lightCache);
+    const Radiance other = textureColor(*blend.previous, local, rawNormal, ray, hit, weight, state, lightCache, &inner);
     const double w = blend.currentWeight;
     return {w * r.rgb + (1.0 - w) * other.rgb, w * r.transmit + (1.0 - w) * other.transmit};
+}
+
+// The layer's normal bent in the space of the texture maps it was picked from: carried into each,
+// outermost first, and back out, innermost first.
+glm::dvec3 Tracer::bentInMaps(const Normal& normal, const glm::dvec3& point, const glm::dvec3& rawNormal,
+                              const EnclosingMaps* maps) const {
+    std::array<const Pattern*, 16> chain{};
+    std::size_t depth = 0;
+    for (const EnclosingMaps* m = maps; m && depth < chain.size(); m = m->outer) chain[depth++] = m->pattern;
+    glm::dvec3 n = rawNormal;
+    for (std::size_t i = depth; i-- > 0;) n = intoPatternSpace(*chain[i], n);
+    n = perturbedNormal(normal, point, n, lookup_);
+    for (std::size_t i = 0; i < depth; ++i) n = outOfPatternSpace(*chain[i], n);
+    return n;
 }
 
 // POV-Ray's ComputeLightedTexture: each layer adds its own lit colour, seen through the layers above
 // it; then the light passing through all of them (refraction), then each layer's reflection.
 Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
                                    const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                                   std::vector<std::optional<glm::dvec3>>& lightCache) const {
+                                   std::vector<std::optional<glm::dvec3>>& lightCache, const EnclosingMaps* maps) const {
     const Appearance& appearance = appearances_.of(hit.primitive);
     const double adcBailout = scene_.globals.adcBailout;
     struct LayerReflection {
@@ -363,7 +379,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
         const Finish& finish = layer->finish;
-        const glm::dvec3 normal = layer->normal ? perturbedNormal(*layer->normal, point, rawNormal, lookup_) : rawNormal;
+        const glm::dvec3 normal = layer->normal ? bentInMaps(*layer->normal, point, rawNormal, maps) : rawNormal;
         if (layer == layers.front()) topNormal = normal;
         // As in POV-Ray, slope and aoi read the unperturbed normal, whatever the layer's normal does.
         const Color pigment = pigmentColor(layer->pigment, point, lookup_, &surface);

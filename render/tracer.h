@@ -102,12 +102,20 @@ private:
 
     // The lit colour of the surface a ray hit.
     Radiance surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const;
+    // The texture maps a texture was picked from, innermost first: a layer's normal is bent in
+    // their space (POV-Ray's list of warps).
+    struct EnclosingMaps {
+        const Pattern* pattern = nullptr;
+        const EnclosingMaps* outer = nullptr;
+    };
     Radiance textureColor(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
                           const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                          std::vector<std::optional<glm::dvec3>>& lightCache) const;
+                          std::vector<std::optional<glm::dvec3>>& lightCache, const EnclosingMaps* maps = nullptr) const;
     Radiance litLayers(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal, const Ray& ray,
                        const Hit& hit, double weight, const RayState& state,
-                       std::vector<std::optional<glm::dvec3>>& lightCache) const;
+                       std::vector<std::optional<glm::dvec3>>& lightCache, const EnclosingMaps* maps) const;
+    glm::dvec3 bentInMaps(const Normal& normal, const glm::dvec3& point, const glm::dvec3& rawNormal,
+                          const EnclosingMaps* maps) const;
     glm::dvec3 lightContribution(std::size_t lightIndex, const Finish& finish, const glm::dvec3& point,
                                  const Ray& eye, const glm::dvec3& normal, const glm::dvec3& pigment,
                                  double layerOpacity, const Appearance& appearance, const RayState& state,

@@ -27,23 +27,6 @@ bool hasOwnNormalFunction(PatternKind kind) {
            kind == PatternKind::BumpMap;
 }
 
-// Normals go into a pattern's space by the transposed matrix of each transformation, newest first,
-// and come back by the transposed inverse, oldest first (POV-Ray's Warp_Normal and UnWarp_Normal).
-// Normalising on the way in and out makes the bumps scale with the object; no_bump_scale keeps
-// their size.
-glm::dvec3 intoPatternSpace(const Pattern& pattern, glm::dvec3 n) {
-    if (!pattern.noBumpScale) n = glm::normalize(n);
-    for (auto warp = pattern.warps.warps.rbegin(); warp != pattern.warps.warps.rend(); ++warp)
-        if (const auto* t = std::get_if<TransformWarp>(&*warp)) n = glm::transpose(glm::dmat3(t->transform.matrix)) * n;
-    return pattern.noBumpScale ? n : glm::normalize(n);
-}
-
-glm::dvec3 outOfPatternSpace(const Pattern& pattern, glm::dvec3 n) {
-    for (const auto& warp : pattern.warps.warps)
-        if (const auto* t = std::get_if<TransformWarp>(&warp)) n = glm::transpose(glm::dmat3(t->transform.inverse)) * n;
-    return glm::normalize(n);
-}
-
 double hermiteCubic(double t, const glm::dvec2& a, const glm::dvec2& b) {
     const double tt = t * t, ttt = tt * t;
     return ttt * (a[1] + b[1] + 2.0 * (a[0] - b[0])) - tt * (2.0 * a[1] + b[1] + 3.0 * (a[0] - b[0])) + t * a[1] + a[0];
@@ -121,6 +104,23 @@ glm::dvec3 bend(const Normal& normal, const glm::dvec3& local, glm::dvec3 n, con
 bool readsSurface(PatternKind kind) { return kind == PatternKind::Slope || kind == PatternKind::Aoi; }
 
 }  // namespace
+
+// Normals go into a pattern's space by the transposed matrix of each transformation, newest first,
+// and come back by the transposed inverse, oldest first (POV-Ray's Warp_Normal and UnWarp_Normal).
+// Normalising on the way in and out makes the bumps scale with the object; no_bump_scale keeps
+// their size.
+glm::dvec3 intoPatternSpace(const Pattern& pattern, glm::dvec3 n) {
+    if (!pattern.noBumpScale) n = glm::normalize(n);
+    for (auto warp = pattern.warps.warps.rbegin(); warp != pattern.warps.warps.rend(); ++warp)
+        if (const auto* t = std::get_if<TransformWarp>(&*warp)) n = glm::transpose(glm::dmat3(t->transform.matrix)) * n;
+    return pattern.noBumpScale ? n : glm::normalize(n);
+}
+
+glm::dvec3 outOfPatternSpace(const Pattern& pattern, glm::dvec3 n) {
+    for (const auto& warp : pattern.warps.warps)
+        if (const auto* t = std::get_if<TransformWarp>(&warp)) n = glm::transpose(glm::dmat3(t->transform.inverse)) * n;
+    return glm::normalize(n);
+}
 
 std::string unevaluatedPart(const Normal& normal) {
     // The perturbation looks its patterns up without the surface, which slope and aoi read.

@@ -16,6 +16,11 @@ namespace povtrace {
 // Empty if the renderer can bend normals this way; otherwise what it cannot, for a message.
 std::string unevaluatedPart(const Normal& normal);
 
+// A normal carried into a pattern's space (POV-Ray's Warp_Normal) and back out (UnWarp_Normal):
+// through the transformations among its warps, normalised unless the pattern has no_bump_scale.
+glm::dvec3 intoPatternSpace(const Pattern& pattern, glm::dvec3 n);
+glm::dvec3 outOfPatternSpace(const Pattern& pattern, glm::dvec3 n);
+
 // The bent normal at `point` (world space) of a surface whose unbent normal is `normal` (unit).
 glm::dvec3 perturbedNormal(const Normal& normal, const glm::dvec3& point, const glm::dvec3& surfaceNormal,
                            const LookupSettings& settings);
