@@ -7,6 +7,7 @@
 #include "render/camera_rays.h"
 #include "render/finish_terms.h"
 #include "render/gamma.h"
+#include "render/iridescence.h"
 #include "render/light_ray.h"
 #include "texture/blend_search.h"
 #include "texture/normal_perturbation.h"
@@ -53,12 +54,12 @@ struct TextureBlend {
     const Texture* current = nullptr;
     double currentWeight = 1.0;
 };
-TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, glm::dvec3& local) {
+TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface, glm::dvec3& local) {
     local = patternPoint(texture.pattern, point);
     const auto& entries = texture.map.entries;
     TextureBlend blend;
     if (entries.empty()) return blend;
-    const double value = patternValue(texture.pattern, local);
+    const double value = patternValue(texture.pattern, local, {}, &surface);
     const auto neighbours = blendNeighbours(entries, value);
     blend.current = entries[neighbours.second].item.get();
     if (neighbours.first != neighbours.second) {
@@ -326,23 +327,39 @@ Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double wei
 
 Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
                                       const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                                      std::vector<std::optional<glm::dvec3>>& lightCache) const {
-    if (texture.isPlain()) return litLayers(texture, point, rawNormal, ray, hit, weight, state, lightCache);
+                                      std::vector<std::optional<glm::dvec3>>& lightCache,
+                                      const EnclosingMaps* maps) const {
+    if (texture.isPlain()) return litLayers(texture, point, rawNormal, ray, hit, weight, state, lightCache, maps);
     glm::dvec3 local;
-    const TextureBlend blend = blendAt(texture, point, local);
+    const TextureBlend blend = blendAt(texture, point, {ray.at(hit.distance), rawNormal, ray.direction}, local);
     if (!blend.current) return {};
-    Radiance r = textureColor(*blend.current, local, rawNormal, ray, hit, weight, state, lightCache);
+    const EnclosingMaps inner{&texture.pattern, maps};
+    Radiance r = textureColor(*blend.current, local, rawNormal, ray, hit, weight, state, lightCache, &inner);
     if (!blend.previous) return r;
-    const Radiance other = textureColor(*blend.previous, local, rawNormal, ray, hit, weight, state, lightCache);
+    const Radiance other = textureColor(*blend.previous, local, rawNormal, ray, hit, weight, state, lightCache, &inner);
     const double w = blend.currentWeight;
     return {w * r.rgb + (1.0 - w) * other.rgb, w * r.transmit + (1.0 - w) * other.transmit};
+}
+
+// The layer's normal bent in the space of the texture maps it was picked from: carried into each,
+// outermost first, and back out, innermost first.
+glm::dvec3 Tracer::bentInMaps(const Normal& normal, const glm::dvec3& point, const glm::dvec3& rawNormal,
+                              const EnclosingMaps* maps) const {
+    std::array<const Pattern*, 16> chain{};
+    std::size_t depth = 0;
+    for (const EnclosingMaps* m = maps; m && depth < chain.size(); m = m->outer) chain[depth++] = m->pattern;
+    glm::dvec3 n = rawNormal;
+    for (std::size_t i = depth; i-- > 0;) n = intoPatternSpace(*chain[i], n);
+    n = perturbedNormal(normal, point, n, lookup_);
+    for (std::size_t i = 0; i < depth; ++i) n = outOfPatternSpace(*chain[i], n);
+    return n;
 }
 
 // POV-Ray's ComputeLightedTexture: each layer adds its own lit colour, seen through the layers above
 // it; then the light passing through all of them (refraction), then each layer's reflection.
 Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
                                    const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                                   std::vector<std::optional<glm::dvec3>>& lightCache) const {
+                                   std::vector<std::optional<glm::dvec3>>& lightCache, const EnclosingMaps* maps) const {
     const Appearance& appearance = appearances_.of(hit.primitive);
     const double adcBailout = scene_.globals.adcBailout;
     struct LayerReflection {
@@ -356,12 +373,16 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
     double clearness = 1.0;
     const std::vector<const Texture*> layers = layersTopFirst(texture);
     glm::dvec3 topNormal = rawNormal;
+    // `point` is where the patterns are looked up (in a texture map's entry, in the map's space);
+    // light, shadows and the rays onwards start from the hit itself, as in POV-Ray.
+    const SurfacePoint surface{ray.at(hit.distance), rawNormal, ray.direction};
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
         const Finish& finish = layer->finish;
-        const glm::dvec3 normal = layer->normal ? perturbedNormal(*layer->normal, point, rawNormal, lookup_) : rawNormal;
+        const glm::dvec3 normal = layer->normal ? bentInMaps(*layer->normal, point, rawNormal, maps) : rawNormal;
         if (layer == layers.front()) topNormal = normal;
-        const Color pigment = pigmentColor(layer->pigment, point, lookup_);
+        // As in POV-Ray, slope and aoi read the unperturbed normal, whatever the layer's normal does.
+        const Color pigment = pigmentColor(layer->pigment, point, lookup_, &surface);
 
         const double cosIncidence = -glm::dot(ray.direction, normal);
         Reflectivity reflection = reflectivity(finish.reflection, cosIncidence, relativeIor(state, appearance.interior),
@@ -375,7 +396,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
         own += pigment.rgb * finish.emission * layerOpacity;
         if (finish.diffuse != 0.0 || finish.backsideDiffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0) {
             for (std::size_t i = 0; i < scene_.lights.size(); ++i)
-                own += lightContribution(i, finish, point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
+                own += lightContribution(i, finish, surface.point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
                                          lightCache);
         }
         result.rgb += own * filter;
@@ -389,7 +410,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
     if (clearness > adcBailout) {
         const Interior* interior = appearance.interior;
         const double throughWeight = weight * brightest(glm::abs(filter));
-        const Radiance through = refract(layers.front()->finish, interior, point, ray, topNormal, rawNormal,
+        const Radiance through = refract(layers.front()->finish, interior, surface.point, ray, topNormal, rawNormal,
                                          throughWeight, state, totalReflection);
         glm::dvec3 fade(1.0);
         if (state.interiors.contains(interior)) fade = interiorFade(*interior, hit.distance, false);
@@ -405,7 +426,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
         if (totalReflection && glm::all(glm::lessThanEqual(glm::abs(topNormal - layer.normal), glm::dvec3(kEpsilon))))
             continue;  // the refraction already reflected along this normal
         if (layer.reflectivity.color == glm::dvec3(0.0)) continue;
-        const Radiance mirrored = reflect(*layer.finish, point, ray, layer.normal, rawNormal, layer.reflectivity.weight, state);
+        const Radiance mirrored = reflect(*layer.finish, surface.point, ray, layer.normal, rawNormal, layer.reflectivity.weight, state);
         const double exponent = layer.finish->reflection.exponent;
         glm::dvec3 seen = mirrored.rgb;
         if (exponent != 1.0) seen = glm::pow(seen, glm::dvec3(1.0 / exponent));
@@ -443,13 +464,20 @@ glm::dvec3 Tracer::lightContribution(std::size_t lightIndex, const Finish& finis
     const double cosIncidence = glm::dot(normal, toLight.direction);
     glm::dvec3 sum = diffuseTerm(finish, cosIncidence, backside, layerOpacity) * pigment * color;
     // Shadowless (fill) lights make no highlights, and neither does light from behind.
-    if (light.shadowless || backside) return sum;
-    auto highlight = [&](double intensity) {
-        return finish.metallic > 0.0 ? intensity * metallicTint(finish.metallic, cosIncidence, pigment, color)
-                                     : intensity * color;
-    };
-    if (finish.phong > 0.0) sum += highlight(phongTerm(finish, eye.direction, normal, toLight.direction));
-    if (finish.specular > 0.0) sum += highlight(specularTerm(finish, eye.direction, normal, toLight.direction));
+    if (!light.shadowless && !backside) {
+        auto highlight = [&](double intensity) {
+            return finish.metallic > 0.0 ? intensity * metallicTint(finish.metallic, cosIncidence, pigment, color)
+                                         : intensity * color;
+        };
+        if (finish.phong > 0.0) sum += highlight(phongTerm(finish, eye.direction, normal, toLight.direction));
+        if (finish.specular > 0.0) sum += highlight(specularTerm(finish, eye.direction, normal, toLight.direction));
+    }
+    // The film tints the diffuse light and the highlights alike.
+    if (finish.iridescence && finish.iridescence->amount > 0.0) {
+        const Iridescence& irid = *finish.iridescence;
+        sum *= iridFactor(irid, iridFilmThickness(irid, point, lookup_.noiseGenerator), scene_.globals.iridWavelength,
+                          toLight.direction, eye.direction, normal);
+    }
     return sum;
 }
 
@@ -462,7 +490,7 @@ double Tracer::relativeIor(const RayState& state, const Interior* interior) cons
     return interior->ior / inside.innermost()->ior;
 }
 
-Tracer::Radiance Tracer::reflect(const Finish&, const glm::dvec3& point, const Ray& ray, const glm::dvec3& normal,
+Tracer::Radiance Tracer::reflect(const Finish& finish, const glm::dvec3& point, const Ray& ray, const glm::dvec3& normal,
                                  const glm::dvec3& rawNormal, double weight, const RayState& state) const {
     glm::dvec3 direction = ray.direction - 2.0 * glm::dot(ray.direction, normal) * normal;
     // A bumped normal can send the ray into the surface: bend it back out, as POV-Ray does.
@@ -475,7 +503,15 @@ Tracer::Radiance Tracer::reflect(const Finish&, const glm::dvec3& point, const R
     next.image = false;
     next.reflected = true;
     next.alphaBackground = false;
-    return traceRay({point, glm::normalize(direction)}, weight, next, RayKind::Reflected);
+    const Ray mirrored{point, glm::normalize(direction)};
+    Radiance seen = traceRay(mirrored, weight, next, RayKind::Reflected);
+    // The film tints what it mirrors as it tints a light from the mirror direction.
+    if (finish.iridescence && finish.iridescence->amount > 0.0) {
+        const Iridescence& irid = *finish.iridescence;
+        seen.rgb *= iridFactor(irid, iridFilmThickness(irid, point, lookup_.noiseGenerator),
+                               scene_.globals.iridWavelength, mirrored.direction, ray.direction, normal);
+    }
+    return seen;
 }
 
 Tracer::Radiance Tracer::refract(const Finish& finish, const Interior* interior, const glm::dvec3& point, const Ray& ray,
@@ -544,9 +580,11 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
         const bool fromInside = glm::dot(hit.normal, ray.direction) > 0.0;
         const glm::dvec3 point = ray.at(hit.distance);
         const WeightedTextures textures = texturesAt(hit, point, fromInside);
+        // POV-Ray turns the normal to face the shadow ray here too, for slope and aoi.
+        const SurfacePoint surface{point, fromInside ? -hit.normal : hit.normal, ray.direction};
         glm::dvec3 sum(0.0);
         for (int i = 0; i < textures.count; ++i)
-            sum += double(textures.weights[i]) * shadowFilter(*textures.textures[i], point, hit, interiors);
+            sum += double(textures.weights[i]) * shadowFilter(*textures.textures[i], point, surface, hit, interiors);
         return sum;
     };
     threadStatistics().countRay(RayKind::Shadow);
@@ -592,18 +630,19 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     }
 }
 
-glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point, const Hit& hit,
-                                const Interiors& interiors) const {
+glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                                const Hit& hit, const Interiors& interiors) const {
     if (!texture.isPlain()) {
         glm::dvec3 local;
-        const TextureBlend blend = blendAt(texture, point, local);
+        const TextureBlend blend = blendAt(texture, point, surface, local);
         if (!blend.current) return glm::dvec3(0.0);
-        const glm::dvec3 f = shadowFilter(*blend.current, local, hit, interiors);
+        const glm::dvec3 f = shadowFilter(*blend.current, local, surface, hit, interiors);
         if (!blend.previous) return f;
-        return blend.currentWeight * f + (1.0 - blend.currentWeight) * shadowFilter(*blend.previous, local, hit, interiors);
+        return blend.currentWeight * f +
+               (1.0 - blend.currentWeight) * shadowFilter(*blend.previous, local, surface, hit, interiors);
     }
     glm::dvec3 through(1.0);
-    for (const Texture* layer : layersTopFirst(texture)) through *= transmittance(pigmentColor(layer->pigment, point, lookup_));
+    for (const Texture* layer : layersTopFirst(texture)) through *= transmittance(pigmentColor(layer->pigment, point, lookup_, &surface));
     const Interior* interior = appearances_.of(hit.primitive).interior;
     if (interiors.contains(interior)) through *= interiorFade(*interior, hit.distance, true);
     return through;
