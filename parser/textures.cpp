@@ -1415,7 +1415,6 @@ Texture Parser::parseTiles() {
     tiles.map.entries.push_back({0.0, second});
     tiles.map.entries.push_back({1.0, first});
     expect(TokenKind::RightBrace, "to close the tiles");
-    notRendered(keyword.location, "tiles");
     return tiles;
 }
 

@@ -21,7 +21,7 @@ PatternFunction functionOf(PatternKind kind) {
     case PatternKind::Bozo: case PatternKind::Spotted: case PatternKind::Bumps: return noisePattern;
     case PatternKind::Brick: return brickPattern;
     case PatternKind::Cells: return cellsPattern;
-    case PatternKind::Checker: return checkerPattern;
+    case PatternKind::Checker: case PatternKind::Tiles: return checkerPattern;
     case PatternKind::Crackle: return cracklePattern;
     case PatternKind::Cubic: return cubicPattern;
     case PatternKind::Cylindrical: return cylindricalPattern;
