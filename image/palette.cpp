@@ -1,8 +1,11 @@
 #include "image/palette.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <unordered_map>
 
 namespace povtrace {
 
@@ -47,6 +50,20 @@ std::vector<PaletteEntry> paletteOf(const std::filesystem::path& path) {
     if (bytes.compare(0, 3, "GIF") == 0) return gifPalette(bytes);
     if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return pngPalette(bytes);
     return {};
+}
+
+std::vector<std::uint8_t> paletteIndices(const Image& image, const std::vector<PaletteEntry>& palette) {
+    const auto key = [](int r, int g, int b) { return std::uint32_t(r) << 16 | std::uint32_t(g) << 8 | std::uint32_t(b); };
+    std::unordered_map<std::uint32_t, std::uint8_t> indexOf;
+    for (std::size_t i = std::min<std::size_t>(palette.size(), 256); i-- > 0;)
+        indexOf[key(palette[i][0], palette[i][1], palette[i][2])] = std::uint8_t(i);
+    std::vector<std::uint8_t> indices(image.pixels.size(), 0);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        const glm::vec4& p = image.pixels[i];
+        const auto found = indexOf.find(key(int(std::lround(p.r * 255)), int(std::lround(p.g * 255)), int(std::lround(p.b * 255))));
+        if (found != indexOf.end()) indices[i] = found->second;
+    }
+    return indices;
 }
 
 }  // namespace povtrace

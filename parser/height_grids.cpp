@@ -32,15 +32,8 @@ float pngGreyByte(float value, int bits) {
 // Palette images give their index times 256; a POT file is a GIF twice as wide as its field, whose left
 // half holds the heights' high bytes and right half their low bytes.
 HeightGrid heightGridOfIndices(const Image& image, const std::vector<PaletteEntry>& palette, bool pot) {
-    std::unordered_map<std::uint32_t, std::uint16_t> indexOf;
-    const auto key = [](int r, int g, int b) { return std::uint32_t(r) << 16 | std::uint32_t(g) << 8 | std::uint32_t(b); };
-    // Where two entries share a colour, the first one's index is all the expanded picture can tell.
-    for (std::size_t i = palette.size(); i-- > 0;) indexOf[key(palette[i][0], palette[i][1], palette[i][2])] = std::uint16_t(i);
-    const auto index = [&](int x, int y) -> std::uint16_t {
-        const glm::vec4& p = image.at(x, y);
-        const auto found = indexOf.find(key(int(std::lround(p.r * 255)), int(std::lround(p.g * 255)), int(std::lround(p.b * 255))));
-        return found == indexOf.end() ? 0 : found->second;
-    };
+    const std::vector<std::uint8_t> indices = paletteIndices(image, palette);
+    const auto index = [&](int x, int y) { return indices[std::size_t(y) * image.width + x]; };
     HeightGrid grid;
     grid.columns = pot ? image.width / 2 : image.width;
     grid.rows = image.height;

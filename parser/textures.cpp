@@ -6,6 +6,7 @@
 #include "parser/parser.h"
 
 #include "image/image_io.h"
+#include "image/palette.h"
 #include "parser/array.h"
 #include "scene/texture_transform.h"
 #include "texture/normal_perturbation.h"
@@ -1427,6 +1428,11 @@ Texture Parser::parseMaterialMap() {
     ImageMap& image = texture.pattern.image;
     parseImageFile(image);
     image.use = ImageMap::Use::Index;
+    if (image.picture) {
+        const std::vector<PaletteEntry> palette = paletteOf(tokens_.resolve(image.fileName));
+        if (!palette.empty())
+            image.paletteIndices = std::make_shared<const std::vector<std::uint8_t>>(paletteIndices(*image.picture, palette));
+    }
     for (;;) {
         if (accept(Keyword::Once)) image.once = true;
         else if (accept(Keyword::Interpolate)) image.interpolate = int(parseFloat());
@@ -1442,7 +1448,6 @@ Texture Parser::parseMaterialMap() {
         texture.map.entries.push_back({double(i), std::make_shared<const Texture>(std::move(material))});
     }
     expect(TokenKind::RightBrace, "to close the material_map");
-    notRendered(keyword.location, "material_map");
     return texture;
 }
 

@@ -10,6 +10,7 @@
 #include "render/iridescence.h"
 #include "render/light_ray.h"
 #include "texture/blend_search.h"
+#include "texture/image_lookup.h"
 #include "texture/normal_perturbation.h"
 #include "texture/pattern_value.h"
 #include "texture/pigment_color.h"
@@ -59,6 +60,13 @@ TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, const Surf
     const auto& entries = texture.map.entries;
     TextureBlend blend;
     if (entries.empty()) return blend;
+    if (texture.pattern.kind == PatternKind::MaterialMap) {
+        if (texture.pattern.image.picture)
+            blend.current = entries[std::size_t(materialIndex(texture.pattern.image, local)) % entries.size()].item.get();
+        else
+            blend.current = entries.front().item.get();
+        return blend;
+    }
     const double value = patternValue(texture.pattern, local, {}, &surface);
     const auto neighbours = blendNeighbours(entries, value);
     blend.current = entries[neighbours.second].item.get();

@@ -7,6 +7,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,8 @@ struct ImageMap {
     std::string fileType;
     std::string fileName;
     std::shared_ptr<const Image> picture;  // none: the file could not be read
+    // A palette file's indices, pixel by pixel (material_map picks its texture by them).
+    std::shared_ptr<const std::vector<std::uint8_t>> paletteIndices;
     // `function W, H { ... }`: a picture computed from a function (fileName empty).
     bool fromFunction = false;
     int functionWidth = 0;

@@ -53,5 +53,15 @@ TEST(ImageLookup, SphericalMapHasNothingAtItsCentre) {
     EXPECT_FALSE(imageColor(numberedPicture(1), {0, 0, 0}, settings).has_value());
 }
 
+TEST(ImageLookup, MaterialIndexIsThePaletteIndexOrTheRedByte) {
+    ImageMap image = numberedPicture(0);
+    // (0.6, 0.2) falls on column 2 of the bottom row: pixel 6, red 0.75.
+    EXPECT_EQ(materialIndex(image, {0.6, 0.2, 0}), int(0.75f * 255.0f));
+    image.paletteIndices = std::make_shared<const std::vector<std::uint8_t>>(std::vector<std::uint8_t>{10, 11, 12, 13, 14, 15, 16, 17});
+    EXPECT_EQ(materialIndex(image, {0.6, 0.2, 0}), 16);
+    image.once = true;
+    EXPECT_EQ(materialIndex(image, {1.5, 0.2, 0}), 0);  // off a `once` picture
+}
+
 }  // namespace
 }  // namespace povtrace

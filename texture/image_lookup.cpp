@@ -2,6 +2,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace povtrace {
@@ -187,6 +188,15 @@ std::optional<glm::dvec2> imagePosition(const ImageMap& image, const glm::dvec3&
 
 Color imageSample(const ImageMap& image, double x, double y, const LookupSettings& settings) {
     return sample(image, x, y, settings);
+}
+
+int materialIndex(const ImageMap& image, const glm::dvec3& point) {
+    const std::optional<glm::dvec2> at = imagePosition(image, point);
+    if (!at) return 0;
+    const Image& picture = *image.picture;
+    const int x = std::clamp(int(at->x), 0, picture.width - 1), y = std::clamp(int(at->y), 0, picture.height - 1);
+    if (image.paletteIndices) return (*image.paletteIndices)[std::size_t(y) * picture.width + x];
+    return int(picture.at(x, y).r * 255.0f);
 }
 
 std::optional<Color> imageColor(const ImageMap& image, const glm::dvec3& point, const LookupSettings& settings) {

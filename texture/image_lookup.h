@@ -25,6 +25,10 @@ std::optional<glm::dvec2> imagePosition(const ImageMap& image, const glm::dvec3&
 // The picture's colour at a position imagePosition gives, interpolated as the image says.
 Color imageSample(const ImageMap& image, double x, double y, const LookupSettings& settings);
 
+// material_map's choice at a point in the pattern's space: the palette index of the pixel there, or
+// for other pictures its red byte; 0 off a `once` image.
+int materialIndex(const ImageMap& image, const glm::dvec3& point);
+
 // The colour at a point in the pattern's space; nullopt outside a `once` image, where POV-Ray's
 // image_map is clear.
 std::optional<Color> imageColor(const ImageMap& image, const glm::dvec3& point, const LookupSettings& settings);

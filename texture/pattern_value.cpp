@@ -58,11 +58,13 @@ PatternFunction functionOf(PatternKind kind) {
     }
 }
 
-// Patterns looked up elsewhere (image_map by texture/image_lookup.h, average by the pigment itself)
+// Patterns looked up elsewhere (image_map and material_map by texture/image_lookup.h, average by the
+// pigment itself)
 // or with no value at all.
 bool evaluatedElsewhere(PatternKind kind) {
     switch (kind) {
     case PatternKind::None: case PatternKind::Plain: case PatternKind::ImageMap: case PatternKind::Average:
+    case PatternKind::MaterialMap:
         return true;
     default: return false;
     }
