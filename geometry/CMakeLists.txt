@@ -14,6 +14,7 @@ add_library(povtrace_geometry STATIC
   height_field_hits.cpp
   container.cpp
   isosurface_hits.cpp
+  parametric_hits.cpp
   intersect.cpp
   bounds.cpp
   kd_tree.cpp

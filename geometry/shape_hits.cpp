@@ -4,6 +4,7 @@
 #include "geometry/blob_surface.h"
 #include "geometry/height_field_hits.h"
 #include "geometry/isosurface_hits.h"
+#include "geometry/parametric_hits.h"
 #include "geometry/julia_fractal_hits.h"
 #include "geometry/kd_tree.h"
 #include "geometry/lathe.h"
@@ -381,13 +382,13 @@ namespace {
 // What the geometry module does not intersect yet (and CSG, which intersect.h handles); every other
 // primitive has a surface.
 template <typename S>
-constexpr bool kNoSurfaceYet =
-    std::is_same_v<S, Csg> || std::is_same_v<S, Parametric>;
+constexpr bool kNoSurfaceYet = std::is_same_v<S, Csg>;
 
 }  // namespace
 
 bool hasSurface(const Shape& shape) {
     if (const auto* isosurface = std::get_if<Isosurface>(&shape)) return isosurfaceDrawable(*isosurface);
+    if (const auto* parametric = std::get_if<Parametric>(&shape)) return parametricDrawable(*parametric);
     return std::visit([](const auto& s) { return !kNoSurfaceYet<std::decay_t<decltype(s)>>; }, shape);
 }
 
@@ -425,6 +426,7 @@ struct HitsOf {
     void operator()(const Superellipsoid& s) const { superellipsoidHits(s, ray, lo, hi, hits); }
     void operator()(const JuliaFractal& s) const { juliaFractalHits(s, ray, lo, hi, hits); }
     void operator()(const Isosurface& s) const { isosurfaceHits(s, ray, lo, hi, hits); }
+    void operator()(const Parametric& s) const { parametricHits(s, ray, lo, hi, hits); }
     void operator()(const BicubicPatch& s) const { bicubicPatchHits(s, ray, lo, hi, hits); }
     void operator()(const Ovus& s) const { ovusHits(s, ray, lo, hi, hits); }
     void operator()(const SphereSweep& s) const { sphereSweepHits(s, ray, lo, hi, hits); }

@@ -160,7 +160,6 @@ private:
     Shape parseParametric();
     Shape parseJuliaFractal();
     Container parseContainer();
-    void skipFunctionBlock();  // function { ... }: read, not modelled until user functions exist
     glm::dvec2 parseUvVector();
     int parseCount(const char* what);
     bool parseOptionalSwitch();

@@ -8,6 +8,7 @@
 #include "parser/parser.h"
 
 #include "geometry/blob_surface.h"
+#include "geometry/parametric_hits.h"
 #include "geometry/shape_hits.h"
 #include "geometry/spline_segment.h"
 #include "geometry/text.h"
@@ -938,13 +939,7 @@ Shape Parser::parseMesh2() {
 }
 
 // ---------------------------------------------------------------------------------------------------
-// Shapes defined by functions. The parametric's function { } blocks are read and not modelled yet.
-
-void Parser::skipFunctionBlock() {
-    const Token keyword = take();
-    if (!keyword.is(Keyword::Function)) unexpected(keyword, "'function'");
-    skipBlock(keyword);
-}
+// Shapes defined by functions.
 
 // contained_by { box { A, B } } or contained_by { sphere { C, R } }
 Container Parser::parseContainer() {
@@ -1037,16 +1032,22 @@ Shape Parser::parseIsosurface() {
 Shape Parser::parseParametric() {
     beginShape();
     Parametric parametric;
-    for (int i = 0; i < 3; ++i) skipFunctionBlock();
+    for (auto& function : parametric.functions) {
+        if (!peek().is(Keyword::Function)) unexpected(peek(), "'function'");
+        function = parseFloatFunction();
+        acceptComma();
+    }
     parametric.uvMin = parseUvVector();
     acceptComma();
     parametric.uvMax = parseUvVector();
+    SourceLocation precomputeAt;
     for (;;) {
         const Token& token = peek();
         if (token.is(Keyword::ContainedBy)) parametric.containedBy = parseContainer();
         else if (accept(Keyword::MaxGradient)) parametric.maxGradient = parseFloat();
         else if (accept(Keyword::Accuracy)) parametric.accuracy = parseFloat();
         else if (accept(Keyword::Precompute)) {
+            precomputeAt = peek().location;
             parametric.precomputeDepth = int(parseFloat());
             for (;;) {
                 acceptComma();
@@ -1055,8 +1056,21 @@ Shape Parser::parseParametric() {
                 else if (accept(Keyword::Z)) parametric.precomputeZ = true;
                 else break;
             }
+            // POV-Ray's limits: the table has 2^depth entries per function.
+            if (parametric.precomputeDepth < 1 || parametric.precomputeDepth > 20)
+                throw SceneError(precomputeAt, "Precompute: invalid depth");
         } else break;
     }
+    // The box's corners in order, as for the isosurface.
+    if (!parametric.containedBy.sphere) {
+        const glm::dvec3 low = glm::min(parametric.containedBy.corner1, parametric.containedBy.corner2);
+        parametric.containedBy.corner2 = glm::max(parametric.containedBy.corner1, parametric.containedBy.corner2);
+        parametric.containedBy.corner1 = low;
+    }
+    *shapeFunctionContext_ = functionContext();
+    parametric.context = shapeFunctionContext_;
+    // Tabulated with the settings as they stand at the end of the shape's own block.
+    parametric.table = tabulateParametric(parametric, *parametric.context);
     return parametric;
 }
 

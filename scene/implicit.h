@@ -1,15 +1,16 @@
 #pragma once
 // The shapes POV-Ray finds by evaluating functions: isosurface, parametric and julia_fractal.
-// The isosurface holds its compiled function; the parametric's three functions are not held yet.
-// Every other parameter is, with POV-Ray 3.7's defaults.
+// Each holds its compiled functions and every parameter, with POV-Ray 3.7's defaults.
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace povtrace {
 
@@ -52,7 +53,19 @@ struct Isosurface {
     int maxTrace = 1;  // how many surface crossings one ray looks for; all_intersections sets 10
 };
 
+// precompute's table: bounds on x, y and z over the pieces of the (u, v) domain that the search
+// splits it into, numbered as a binary heap (the whole domain is 1, piece n's halves 2n and 2n + 1).
+struct ParametricTable {
+    int depth = 0;  // pieces 1 .. 2^depth - 1 are tabulated
+    // Per axis: empty when not asked for, else indexed by piece number.
+    std::array<std::vector<double>, 3> low, high;
+};
+
 struct Parametric {
+    // The surface's points are (x(u, v), y(u, v), z(u, v)) over the uvMin..uvMax rectangle; the
+    // functions read u and v as their x and y.
+    std::array<std::shared_ptr<const Function>, 3> functions;
+    std::shared_ptr<const FunctionContext> context;  // as the isosurface's
     glm::dvec2 uvMin{0.0}, uvMax{1.0};
     Container containedBy;
     double maxGradient = 1.0;
@@ -60,6 +73,7 @@ struct Parametric {
     // precompute DEPTH, x, y, z: which of the three functions are tabulated, to what depth.
     int precomputeDepth = 0;
     bool precomputeX = false, precomputeY = false, precomputeZ = false;
+    std::shared_ptr<const ParametricTable> table;  // filled in from the above at the end of the shape
 };
 
 enum class JuliaAlgebra { Quaternion, Hypercomplex };

@@ -30,6 +30,7 @@ add_executable(povtrace_unit_tests
   sphere_sweep_test.cpp
   julia_fractal_test.cpp
   isosurface_test.cpp
+  parametric_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_texture povtrace_options
   povtrace_app GTest::gtest_main)
