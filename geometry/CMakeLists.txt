@@ -26,6 +26,7 @@ add_library(povtrace_geometry STATIC
   bicubic_patch_hits.cpp
   ovus_hits.cpp
   sphere_sweep_hits.cpp
+  surface_uv.cpp
 )
 target_include_directories(povtrace_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povtrace_geometry PUBLIC povtrace_scene PRIVATE TBB::tbb)

@@ -90,7 +90,8 @@ void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, 
     if (!csg) {
         ScratchHits<LocalHit> found;
         shapeHits(object.shape, ray, lo, hi, *found);
-        for (const LocalHit& hit : *found) hits.push_back({hit.distance, hit.normal, &object, hit.element});
+        for (const LocalHit& hit : *found)
+            hits.push_back({hit.distance, hit.normal, &object, hit.element, ray.at(hit.distance)});
         return;
     }
     const CsgKind kind = csg->kind == CsgKind::Union && inverted ? CsgKind::Merge : csg->kind;
@@ -183,7 +184,7 @@ std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, 
         ScratchHits<LocalHit> scratch;
         LocalHit hit;
         if (!shapeNearestHit(object.shape, local, minDistance, maxDistance, *scratch, hit)) return std::nullopt;
-        return SurfaceHit{hit.distance, worldNormal(object, hit.normal), &object, hit.element};
+        return SurfaceHit{hit.distance, worldNormal(object, hit.normal), &object, hit.element, local.at(hit.distance)};
     }
     ScratchHits<SurfaceHit> scratch;
     std::vector<SurfaceHit>& hits = *scratch;

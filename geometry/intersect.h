@@ -16,6 +16,9 @@ struct SurfaceHit {
     glm::dvec3 normal{0.0};
     const SceneObject* object = nullptr;  // the primitive hit (inside CSG: the child)
     int element = -1;                     // the triangle of a mesh that was hit
+    // Where the ray met the primitive, in the primitive's own space: what its uv coordinates are
+    // worked out from (geometry/surface_uv.h), whatever CSG and transformations lie above it.
+    glm::dvec3 localPoint{0.0};
 };
 
 // Every hit with distance in (minDistance, maxDistance), in no particular order. The ray is in the

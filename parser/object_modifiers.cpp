@@ -100,8 +100,8 @@ bool Parser::parseGeometryModifier(SceneObject& object) {
         return true;
     }
     case Keyword::UvMapping: {
+        take();
         object.uvMapping = true;
-        notRendered(take().location, "uv_mapping");
         return true;
     }
     case Keyword::Photons: parseObjectPhotons(object.photons); return true;
@@ -165,7 +165,9 @@ void Parser::placeShape(SceneObject& object, const Transform& step, Keyword kind
             plane->distance = kind == Keyword::Scale ? plane->distance / length : glm::dot(plane->normal, onPlane);
         }
         folded = true;
-    } else if (auto* sphere = std::get_if<Sphere>(&object.shape); sphere && object.transform.isIdentity()) {
+    } else if (auto* sphere = std::get_if<Sphere>(&object.shape);
+               sphere && object.transform.isIdentity() && !object.uvMapping) {
+        // (A uv-mapped sphere keeps its transformations: its longitude and latitude turn with it.)
         if (kind == Keyword::Translate) {
             sphere->center += offset;
             folded = true;

@@ -247,8 +247,9 @@ void Parser::placeInScene(SceneObject object) {
     }
     for (SceneObject& child : csg->children) {
         // The child's own appearance was given in the union's space; the union's, in the world's.
-        if (child.hasTexture) transformTexture(child.texture, object.transform);
-        if (child.interiorTexture) transformTexture(*child.interiorTexture, object.transform);
+        // (uv-mapped children's textures follow their surfaces instead.)
+        if (child.hasTexture && !child.uvMapping) transformTexture(child.texture, object.transform);
+        if (child.interiorTexture && !child.uvMapping) transformTexture(*child.interiorTexture, object.transform);
         if (child.interior) transformInterior(*child.interior, object.transform);
         child.transform = child.transform.then(object.transform);
         if (!child.interior && object.interior) child.interior = object.interior;

@@ -1695,10 +1695,11 @@ bool Parser::parseAppearanceModifier(SceneObject& object) {
 }
 
 // A transformation of an object moves its appearance too: the textures given so far and its interior.
+// A uv-mapped object's textures stay where they are: they follow the surface's coordinates already.
 void Parser::moveObject(SceneObject& object, const Transform& step, Keyword kind) {
     placeShape(object, step, kind);
-    if (object.hasTexture) transformTexture(object.texture, step);
-    if (object.interiorTexture) transformTexture(*object.interiorTexture, step);
+    if (object.hasTexture && !object.uvMapping) transformTexture(object.texture, step);
+    if (object.interiorTexture && !object.uvMapping) transformTexture(*object.interiorTexture, step);
     if (object.interior) transformInterior(*object.interior, step);
 }
 

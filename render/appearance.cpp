@@ -23,9 +23,11 @@ const Texture* Appearances::worldTexture(const Texture& texture, const Transform
 }
 
 void Appearances::add(const SceneObject& object, const Transform& parentToWorld, Appearance inherited) {
-    // What the object gives itself was written in its parent's space.
-    if (object.hasTexture) inherited.texture = worldTexture(object.texture, parentToWorld);
-    if (object.interiorTexture) inherited.interiorTexture = worldTexture(*object.interiorTexture, parentToWorld);
+    // What the object gives itself was written in its parent's space; a uv-mapped object's textures
+    // follow its surface's coordinates instead, wherever it is moved.
+    const Transform ownToWorld = object.uvMapping ? Transform{} : parentToWorld;
+    if (object.hasTexture) inherited.texture = worldTexture(object.texture, ownToWorld);
+    if (object.interiorTexture) inherited.interiorTexture = worldTexture(*object.interiorTexture, ownToWorld);
     if (object.interior) inherited.interior = &*object.interior;
     inherited.noShadow = inherited.noShadow || object.noShadow;
     inherited.noImage = inherited.noImage || object.noImage;
@@ -33,7 +35,7 @@ void Appearances::add(const SceneObject& object, const Transform& parentToWorld,
     inherited.doubleIlluminate = inherited.doubleIlluminate || object.doubleIlluminate;
     if (const auto* mesh = std::get_if<Mesh>(&object.shape)) {
         // Written inside the mesh: they move with the mesh's own transformation.
-        const Transform toWorld = object.transform.then(parentToWorld);
+        const Transform toWorld = object.uvMapping ? Transform{} : object.transform.then(parentToWorld);
         inherited.meshTextures.clear();
         for (const Texture& texture : mesh->data->textures) inherited.meshTextures.push_back(worldTexture(texture, toWorld));
     }

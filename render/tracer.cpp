@@ -3,6 +3,7 @@
 #include "geometry/corner_weights.h"
 #include "geometry/intersect.h"
 #include "geometry/statistics.h"
+#include "geometry/surface_uv.h"
 #include "render/atmosphere.h"
 #include "render/camera_rays.h"
 #include "render/finish_terms.h"
@@ -53,10 +54,16 @@ struct TextureBlend {
     const Texture* current = nullptr;
     double currentWeight = 1.0;
 };
-TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, glm::dvec3& local) {
-    local = patternPoint(texture.pattern, point);
+TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface, glm::dvec3& local) {
     const auto& entries = texture.map.entries;
     TextureBlend blend;
+    if (texture.pattern.kind == PatternKind::UvMapping) {
+        // The texture within is looked up at the surface's (u, v), whatever the point.
+        local = uvPoint(surface);
+        if (!entries.empty()) blend.current = entries[0].item.get();
+        return blend;
+    }
+    local = patternPoint(texture.pattern, point);
     if (entries.empty()) return blend;
     const double value = patternValue(texture.pattern, local);
     const auto neighbours = blendNeighbours(entries, value);
@@ -227,7 +234,7 @@ struct Tracer::NearestHit {
         if (!mayHit(drawn.box, ray, limit)) return;
         if (auto found = povtrace::nearestHit(*drawn.object, ray, minDistance, limit)) {
             maxDistance = found->distance;
-            hit = {found->object, found->distance, found->normal, found->element};
+            hit = {found->object, found->distance, found->normal, found->element, found->localPoint};
             item = index;
         }
     }
@@ -305,44 +312,56 @@ Tracer::Radiance Tracer::throughAtmosphere(const Ray& ray, double depth, const R
     return {c.rgb, c.transmit};
 }
 
+SurfacePoint Tracer::surfaceAt(const Ray& ray, const Hit& hit, const glm::dvec3& normal) const {
+    SurfacePoint surface{ray.at(hit.distance), normal, ray.direction};
+    surface.uv = surfaceUv(*hit.primitive, hit.element, hit.localPoint, surface.point);
+    return surface;
+}
+
 Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const {
-    const glm::dvec3 point = ray.at(hit.distance);
     glm::dvec3 rawNormal = hit.normal;
     const bool fromInside = glm::dot(rawNormal, ray.direction) > 0.0;
     if (fromInside) rawNormal = -rawNormal;
+    const SurfacePoint surface = surfaceAt(ray, hit, rawNormal);
+    // uv_mapping: the object's textures are looked up at <u, v, 0> instead of the point.
+    const glm::dvec3 texturePoint = hit.primitive->uvMapping ? uvPoint(surface) : surface.point;
     // Each light's colour after the shadow test, shared by all layers and blended textures of the hit.
     std::vector<std::optional<glm::dvec3>> lightCache(scene_.lights.size());
-    const WeightedTextures textures = texturesAt(hit, point, fromInside);
+    const WeightedTextures textures = texturesAt(hit, surface.point, fromInside);
     Radiance sum;
     for (int i = 0; i < textures.count; ++i) {
         const double w = textures.weights[i];
         if (w < scene_.globals.adcBailout) continue;  // as POV-Ray, a texture that counts for next to nothing is left out
-        const Radiance r = textureColor(*textures.textures[i], point, rawNormal, ray, hit, weight, state, lightCache);
+        const Radiance r =
+            textureColor(*textures.textures[i], texturePoint, surface, rawNormal, ray, hit, weight, state, lightCache);
         sum.rgb += w * r.rgb;
         sum.transmit += w * r.transmit;
     }
     return sum;
 }
 
-Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
-                                      const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                                      std::vector<std::optional<glm::dvec3>>& lightCache) const {
-    if (texture.isPlain()) return litLayers(texture, point, rawNormal, ray, hit, weight, state, lightCache);
+Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                                      const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
+                                      const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache) const {
+    if (texture.isPlain()) return litLayers(texture, point, surface, rawNormal, ray, hit, weight, state, lightCache);
     glm::dvec3 local;
-    const TextureBlend blend = blendAt(texture, point, local);
+    const TextureBlend blend = blendAt(texture, point, surface, local);
     if (!blend.current) return {};
-    Radiance r = textureColor(*blend.current, local, rawNormal, ray, hit, weight, state, lightCache);
+    Radiance r = textureColor(*blend.current, local, surface, rawNormal, ray, hit, weight, state, lightCache);
     if (!blend.previous) return r;
-    const Radiance other = textureColor(*blend.previous, local, rawNormal, ray, hit, weight, state, lightCache);
+    const Radiance other = textureColor(*blend.previous, local, surface, rawNormal, ray, hit, weight, state, lightCache);
     const double w = blend.currentWeight;
     return {w * r.rgb + (1.0 - w) * other.rgb, w * r.transmit + (1.0 - w) * other.transmit};
 }
 
 // POV-Ray's ComputeLightedTexture: each layer adds its own lit colour, seen through the layers above
 // it; then the light passing through all of them (refraction), then each layer's reflection.
-Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
-                                   const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                                   std::vector<std::optional<glm::dvec3>>& lightCache) const {
+Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& texturePoint, const SurfacePoint& surface,
+                                   const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
+                                   const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache) const {
+    // Light, shadows, reflection and refraction start where the ray met the surface, wherever the
+    // texture was looked up.
+    const glm::dvec3& point = surface.point;
     const Appearance& appearance = appearances_.of(hit.primitive);
     const double adcBailout = scene_.globals.adcBailout;
     struct LayerReflection {
@@ -359,9 +378,10 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
         const Finish& finish = layer->finish;
-        const glm::dvec3 normal = layer->normal ? perturbedNormal(*layer->normal, point, rawNormal, lookup_) : rawNormal;
+        const glm::dvec3 normal =
+            layer->normal ? perturbedNormal(*layer->normal, texturePoint, rawNormal, lookup_, &surface) : rawNormal;
         if (layer == layers.front()) topNormal = normal;
-        const Color pigment = pigmentColor(layer->pigment, point, lookup_);
+        const Color pigment = pigmentColor(layer->pigment, texturePoint, lookup_, &surface);
 
         const double cosIncidence = -glm::dot(ray.direction, normal);
         Reflectivity reflection = reflectivity(finish.reflection, cosIncidence, relativeIor(state, appearance.interior),
@@ -542,18 +562,19 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     std::int64_t& blocker = blockers.byLight[std::size_t(&light - scene_.lights.data())];
     auto filterAt = [&](const Hit& hit) {
         const bool fromInside = glm::dot(hit.normal, ray.direction) > 0.0;
-        const glm::dvec3 point = ray.at(hit.distance);
-        const WeightedTextures textures = texturesAt(hit, point, fromInside);
+        const SurfacePoint surface = surfaceAt(ray, hit, fromInside ? -hit.normal : hit.normal);
+        const glm::dvec3 texturePoint = hit.primitive->uvMapping ? uvPoint(surface) : surface.point;
+        const WeightedTextures textures = texturesAt(hit, surface.point, fromInside);
         glm::dvec3 sum(0.0);
         for (int i = 0; i < textures.count; ++i)
-            sum += double(textures.weights[i]) * shadowFilter(*textures.textures[i], point, hit, interiors);
+            sum += double(textures.weights[i]) * shadowFilter(*textures.textures[i], texturePoint, surface, hit, interiors);
         return sum;
     };
     threadStatistics().countRay(RayKind::Shadow);
     if (blocker >= 0) {
         const auto found = povtrace::nearestHit(*drawn_[blocker].object, ray, kShadowTolerance, distance);
         const bool blocks = found && found->distance < distance - kShadowTolerance &&
-                            isBlack(filterAt({found->object, found->distance, found->normal, found->element}));
+                            isBlack(filterAt({found->object, found->distance, found->normal, found->element, found->localPoint}));
         threadStatistics().countTest(Extra::ShadowCacheHit, blocks);
         if (blocks) return glm::dvec3(0.0);
     }
@@ -592,18 +613,20 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     }
 }
 
-glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point, const Hit& hit,
-                                const Interiors& interiors) const {
+glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                                const Hit& hit, const Interiors& interiors) const {
     if (!texture.isPlain()) {
         glm::dvec3 local;
-        const TextureBlend blend = blendAt(texture, point, local);
+        const TextureBlend blend = blendAt(texture, point, surface, local);
         if (!blend.current) return glm::dvec3(0.0);
-        const glm::dvec3 f = shadowFilter(*blend.current, local, hit, interiors);
+        const glm::dvec3 f = shadowFilter(*blend.current, local, surface, hit, interiors);
         if (!blend.previous) return f;
-        return blend.currentWeight * f + (1.0 - blend.currentWeight) * shadowFilter(*blend.previous, local, hit, interiors);
+        return blend.currentWeight * f +
+               (1.0 - blend.currentWeight) * shadowFilter(*blend.previous, local, surface, hit, interiors);
     }
     glm::dvec3 through(1.0);
-    for (const Texture* layer : layersTopFirst(texture)) through *= transmittance(pigmentColor(layer->pigment, point, lookup_));
+    for (const Texture* layer : layersTopFirst(texture))
+        through *= transmittance(pigmentColor(layer->pigment, point, lookup_, &surface));
     const Interior* interior = appearances_.of(hit.primitive).interior;
     if (interiors.contains(interior)) through *= interiorFade(*interior, hit.distance, true);
     return through;

@@ -12,6 +12,7 @@
 #include "render/object_index.h"
 #include "scene/scene.h"
 #include "texture/lookup_settings.h"
+#include "texture/surface_point.h"
 
 #include <glm/vec4.hpp>
 
@@ -73,7 +74,10 @@ private:
         double distance = 0.0;
         glm::dvec3 normal{0.0};  // as the geometry gives it: out of the solid
         int element = -1;        // the triangle of a mesh
+        glm::dvec3 localPoint{0.0};  // the hit in the primitive's own space, for its uv coordinates
     };
+    // What the textures of the hit are looked up on: the surface at the hit, with its uv coordinates.
+    SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, const glm::dvec3& normal) const;
     // The textures drawn where the ray hit and how much each counts: the interior texture seen from
     // inside, a mesh face's own texture or its three textures weighted by the corners' nearness
     // (POV-Ray's Determine_Textures), or the object's.
@@ -101,12 +105,14 @@ private:
 
     // The lit colour of the surface a ray hit.
     Radiance surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const;
-    Radiance textureColor(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
-                          const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                          std::vector<std::optional<glm::dvec3>>& lightCache) const;
-    Radiance litLayers(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal, const Ray& ray,
-                       const Hit& hit, double weight, const RayState& state,
-                       std::vector<std::optional<glm::dvec3>>& lightCache) const;
+    // `point` is where the texture is looked up (in its pattern's space inside texture maps, <u, v, 0>
+    // for uv-mapped objects); `surface` is where the ray met the surface, in world space.
+    Radiance textureColor(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                          const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
+                          const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache) const;
+    Radiance litLayers(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                       const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
+                       const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache) const;
     glm::dvec3 lightContribution(std::size_t lightIndex, const Finish& finish, const glm::dvec3& point,
                                  const Ray& eye, const glm::dvec3& normal, const glm::dvec3& pigment,
                                  double layerOpacity, const Appearance& appearance, const RayState& state,
@@ -127,8 +133,8 @@ private:
     glm::dvec3 areaShadow(const LightSource& light, const glm::dvec3& point, const glm::dvec3& color,
                           const RayState& state) const;
     // How much light the surface at the hit lets through (per channel) and the interiors after it.
-    glm::dvec3 shadowFilter(const Texture& texture, const glm::dvec3& point, const Hit& hit,
-                            const Interiors& interiors) const;
+    glm::dvec3 shadowFilter(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                            const Hit& hit, const Interiors& interiors) const;
 
     const Scene& scene_;
     Appearances appearances_;

@@ -133,16 +133,22 @@ std::string unevaluatedPart(const Normal& normal) {
 }
 
 glm::dvec3 perturbedNormal(const Normal& normal, const glm::dvec3& point, const glm::dvec3& surfaceNormal,
-                           const LookupSettings& settings) {
+                           const LookupSettings& settings, const SurfacePoint* surface) {
     const Pattern& pattern = normal.pattern;
+    const auto* map = std::get_if<NormalMap>(&normal.map);
+    if (pattern.kind == PatternKind::UvMapping) {
+        if (!surface || !map || map->entries.empty() || !map->entries[0].item) return surfaceNormal;
+        const glm::dvec3 warped = intoPatternSpace(pattern, surfaceNormal);
+        return outOfPatternSpace(pattern, perturbedNormal(*map->entries[0].item, uvPoint(*surface), warped, settings, surface));
+    }
     const glm::dvec3 local = patternPoint(pattern, point);
-    if (const auto* map = std::get_if<NormalMap>(&normal.map); map && !map->entries.empty()) {
+    if (map && !map->entries.empty()) {
         const double value = patternValue(pattern, local);
         const auto neighbours = blendNeighbours(map->entries, value);
         const glm::dvec3 warped = intoPatternSpace(pattern, surfaceNormal);
         auto entryNormal = [&](std::size_t i) {
             const auto& item = map->entries[i].item;
-            return item ? perturbedNormal(*item, local, warped, settings) : warped;
+            return item ? perturbedNormal(*item, local, warped, settings, surface) : warped;
         };
         glm::dvec3 n = entryNormal(neighbours.second);
         if (neighbours.first != neighbours.second) {

@@ -6,6 +6,7 @@
 
 #include "scene/normal.h"
 #include "texture/lookup_settings.h"
+#include "texture/surface_point.h"
 
 #include <glm/vec3.hpp>
 
@@ -17,7 +18,9 @@ namespace povtrace {
 std::string unevaluatedPart(const Normal& normal);
 
 // The bent normal at `point` (world space) of a surface whose unbent normal is `normal` (unit).
+// `surface`, where there is one, gives uv_mapping its (u, v); without it a uv_mapping normal leaves
+// the normal as it is.
 glm::dvec3 perturbedNormal(const Normal& normal, const glm::dvec3& point, const glm::dvec3& surfaceNormal,
-                           const LookupSettings& settings);
+                           const LookupSettings& settings, const SurfacePoint* surface = nullptr);
 
 }  // namespace povtrace

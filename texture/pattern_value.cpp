@@ -58,11 +58,12 @@ PatternFunction functionOf(PatternKind kind) {
     }
 }
 
-// Patterns looked up elsewhere (image_map by texture/image_lookup.h, average by the pigment itself)
-// or with no value at all.
+// Patterns looked up elsewhere (image_map by texture/image_lookup.h, average and uv_mapping by the
+// pigment, normal or texture itself) or with no value at all.
 bool evaluatedElsewhere(PatternKind kind) {
     switch (kind) {
     case PatternKind::None: case PatternKind::Plain: case PatternKind::ImageMap: case PatternKind::Average:
+    case PatternKind::UvMapping:
         return true;
     default: return false;
     }

@@ -84,6 +84,13 @@ Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSetti
     default: break;
     }
     const Pattern& pattern = pigment.pattern;
+    if (pattern.kind == PatternKind::UvMapping) {
+        // The item is looked up at the surface's (u, v), past this pigment's warps; where there is no
+        // surface (POV-Ray refuses uv_mapping in pigment functions) there is no colour.
+        const auto* map = std::get_if<PigmentMap>(&pigment.map);
+        if (!surface || !map || map->entries.empty() || !map->entries[0].item) return Color{};
+        return colorAt(*map->entries[0].item, uvPoint(*surface), settings, surface);
+    }
     const glm::dvec3 p = patternPoint(pattern, point);
     if (pattern.kind == PatternKind::ImageMap) {
         // Outside a `once` image the pigment is clear.

@@ -1,0 +1,24 @@
+#pragma once
+// The (u, v) coordinates of a point on a primitive's surface, as POV-Ray 3.7's UVCoord gives them,
+// for uv_mapping: a mesh interpolates its corners' uv_vectors, a sphere gives longitude and latitude,
+// a box unfolds its six faces into a cross. Shapes without coordinates of their own give the point's
+// x and y in world space, as POV-Ray's do.
+
+#include "scene/scene.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace povtrace {
+
+// `localPoint` is the hit in the primitive's own space, `worldPoint` the same hit in world space;
+// `element` is the triangle of a mesh that was hit.
+glm::dvec2 surfaceUv(const SceneObject& primitive, int element, const glm::dvec3& localPoint,
+                     const glm::dvec3& worldPoint);
+
+// The parts, for the tests.
+glm::dvec2 meshUv(const MeshData& mesh, const MeshTriangle& triangle, const glm::dvec3& point);
+glm::dvec2 sphereUv(const Sphere& sphere, const glm::dvec3& point);
+glm::dvec2 boxUv(const Box& box, const glm::dvec3& point);
+
+}  // namespace povtrace
