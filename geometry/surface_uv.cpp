@@ -96,12 +96,23 @@ glm::dvec2 boxUv(const Box& box, const glm::dvec3& point) {
     return {layout.uOffset + layout.uScale * p[layout.uAxis], layout.vOffset + layout.vScale * p[layout.vAxis]};
 }
 
+glm::dvec2 torusUv(const Torus& torus, const glm::dvec3& point) {
+    // u: round the y axis, clockwise seen from above, starting from -x; v: round the tube, from its
+    // inner equator.
+    constexpr double kTurn = 2.0 * std::numbers::pi;
+    const double u = 1.0 - (std::atan2(point.z, point.x) + std::numbers::pi) / kTurn;
+    const double across = std::hypot(point.x, point.z) - torus.majorRadius;
+    const double v = (std::atan2(point.y, across) + std::numbers::pi) / kTurn;
+    return {u, v};
+}
+
 glm::dvec2 surfaceUv(const SceneObject& primitive, int element, const glm::dvec3& localPoint,
                      const glm::dvec3& worldPoint) {
     if (const auto* mesh = std::get_if<Mesh>(&primitive.shape); mesh && element >= 0)
         return meshUv(*mesh->data, mesh->data->triangles[std::size_t(element)], localPoint);
     if (const auto* sphere = std::get_if<Sphere>(&primitive.shape)) return sphereUv(*sphere, localPoint);
     if (const auto* box = std::get_if<Box>(&primitive.shape)) return boxUv(*box, localPoint);
+    if (const auto* torus = std::get_if<Torus>(&primitive.shape)) return torusUv(*torus, localPoint);
     return {worldPoint.x, worldPoint.y};
 }
 

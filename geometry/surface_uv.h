@@ -1,7 +1,7 @@
 #pragma once
 // The (u, v) coordinates of a point on a primitive's surface, as POV-Ray 3.7's UVCoord gives them,
 // for uv_mapping: a mesh interpolates its corners' uv_vectors, a sphere gives longitude and latitude,
-// a box unfolds its six faces into a cross. Shapes without coordinates of their own give the point's
+// a box unfolds its six faces into a cross, a torus gives the angles round its two circles. Shapes without coordinates of their own give the point's
 // x and y in world space, as POV-Ray's do.
 
 #include "scene/scene.h"
@@ -20,5 +20,6 @@ glm::dvec2 surfaceUv(const SceneObject& primitive, int element, const glm::dvec3
 glm::dvec2 meshUv(const MeshData& mesh, const MeshTriangle& triangle, const glm::dvec3& point);
 glm::dvec2 sphereUv(const Sphere& sphere, const glm::dvec3& point);
 glm::dvec2 boxUv(const Box& box, const glm::dvec3& point);
+glm::dvec2 torusUv(const Torus& torus, const glm::dvec3& point);
 
 }  // namespace povtrace

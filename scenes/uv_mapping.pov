@@ -2,7 +2,8 @@
 // uv_vectors wears an image_map stretched over its two triangles (the uvs run past 1 on one corner,
 // so the picture tiles there); a triangle without uv_vectors spans <0,0>, <1,0>, <1,1>; a rotated
 // sphere wears a checker of its longitude and latitude (object uv_mapping), a box the six faces of its
-// unfolded cross (a pigment uv_mapping item), with a uv-mapped normal on top.
+// unfolded cross (a pigment uv_mapping item), with a uv-mapped normal on top; a torus the angles round
+// its two circles.
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { location <0, 2.2, -6> look_at <0, 0.7, 0> }
@@ -36,4 +37,10 @@ box {
     normal { uv_mapping gradient y 0.6 scale 0.1 }
   }
   rotate y * 35 translate <2.2, 0, 0.2>
+}
+torus {
+  0.45, 0.18
+  uv_mapping
+  pigment { checker color rgb <0.9, 0.5, 0.1> color rgb 0.9 scale <0.0625, 0.25, 1> }
+  rotate <-50, 0, 0> translate <-1.2, 0.45, -1.9>
 }

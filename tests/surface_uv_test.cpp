@@ -81,10 +81,17 @@ TEST(SurfaceUv, BoxUnfoldsIntoACross) {
     expectUv(boxUv(box, {-0.5, 1, 6}), 0.25 + 0.25 / 4, 1.0 / 3 + 0.25 / 3);// z maximum
 }
 
+TEST(SurfaceUv, TorusGivesTheAnglesRoundItsCircles) {
+    const Torus torus{2.0, 0.5};
+    expectUv(torusUv(torus, {2.5, 0, 0}), 0.5, 0.5);     // +x, outer equator
+    expectUv(torusUv(torus, {0, 0, 1.5}), 0.25, 1.0);    // +z, inner equator: atan2(0, -0.5) = pi
+    expectUv(torusUv(torus, {0, 0.5, -2}), 0.75, 0.75);  // -z, top of the tube
+}
+
 TEST(SurfaceUv, OtherShapesGiveTheWorldXAndY) {
-    SceneObject torus;
-    torus.shape = Torus{};
-    expectUv(surfaceUv(torus, -1, {9, 9, 9}, {0.5, -2.5, 7}), 0.5, -2.5);
+    SceneObject cylinder;
+    cylinder.shape = Cylinder{};
+    expectUv(surfaceUv(cylinder, -1, {9, 9, 9}, {0.5, -2.5, 7}), 0.5, -2.5);
 }
 
 TEST(SurfaceUv, HitsCarryTheirPointInTheShapesOwnSpace) {
