@@ -3,6 +3,7 @@
 #include "geometry/corner_weights.h"
 #include "geometry/intersect.h"
 #include "geometry/statistics.h"
+#include "geometry/surface_uv.h"
 #include "render/atmosphere.h"
 #include "render/camera_rays.h"
 #include "render/finish_terms.h"
@@ -56,9 +57,15 @@ struct TextureBlend {
     double currentWeight = 1.0;
 };
 TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface, glm::dvec3& local) {
-    local = patternPoint(texture.pattern, point);
     const auto& entries = texture.map.entries;
     TextureBlend blend;
+    if (texture.pattern.kind == PatternKind::UvMapping) {
+        // The texture within is looked up at the surface's (u, v), whatever the point.
+        local = uvPoint(surface);
+        if (!entries.empty()) blend.current = entries[0].item.get();
+        return blend;
+    }
+    local = patternPoint(texture.pattern, point);
     if (entries.empty()) return blend;
     if (texture.pattern.kind == PatternKind::MaterialMap) {
         if (texture.pattern.image.picture)
@@ -236,7 +243,7 @@ struct Tracer::NearestHit {
         if (!mayHit(drawn.box, ray, limit)) return;
         if (auto found = povtrace::nearestHit(*drawn.object, ray, minDistance, limit)) {
             maxDistance = found->distance;
-            hit = {found->object, found->distance, found->normal, found->element};
+            hit = {found->object, found->distance, found->normal, found->element, found->localPoint};
             item = index;
         }
     }
@@ -314,60 +321,74 @@ Tracer::Radiance Tracer::throughAtmosphere(const Ray& ray, double depth, const R
     return {c.rgb, c.transmit};
 }
 
+SurfacePoint Tracer::surfaceAt(const Ray& ray, const Hit& hit, const glm::dvec3& normal) const {
+    SurfacePoint surface{ray.at(hit.distance), normal, ray.direction};
+    surface.uv = surfaceUv(*hit.primitive, hit.element, hit.localPoint, surface.point);
+    return surface;
+}
+
 Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const {
-    const glm::dvec3 point = ray.at(hit.distance);
     glm::dvec3 rawNormal = hit.normal;
     const bool fromInside = glm::dot(rawNormal, ray.direction) > 0.0;
     if (fromInside) rawNormal = -rawNormal;
+    const SurfacePoint surface = surfaceAt(ray, hit, rawNormal);
+    // uv_mapping: the object's textures are looked up at <u, v, 0> instead of the point.
+    const glm::dvec3 texturePoint = hit.primitive->uvMapping ? uvPoint(surface) : surface.point;
     // Each light's colour after the shadow test, shared by all layers and blended textures of the hit.
     std::vector<std::optional<glm::dvec3>> lightCache(scene_.lights.size());
-    const WeightedTextures textures = texturesAt(hit, point, fromInside);
+    const WeightedTextures textures = texturesAt(hit, surface.point, fromInside);
     Radiance sum;
     for (int i = 0; i < textures.count; ++i) {
         const double w = textures.weights[i];
         if (w < scene_.globals.adcBailout) continue;  // as POV-Ray, a texture that counts for next to nothing is left out
-        const Radiance r = textureColor(*textures.textures[i], point, rawNormal, ray, hit, weight, state, lightCache);
+        const Radiance r =
+            textureColor(*textures.textures[i], texturePoint, surface, rawNormal, ray, hit, weight, state, lightCache);
         sum.rgb += w * r.rgb;
         sum.transmit += w * r.transmit;
     }
     return sum;
 }
 
-Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
-                                      const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                                      std::vector<std::optional<glm::dvec3>>& lightCache,
+Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                                      const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
+                                      const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache,
                                       const EnclosingMaps* maps) const {
-    if (texture.isPlain()) return litLayers(texture, point, rawNormal, ray, hit, weight, state, lightCache, maps);
+    if (texture.isPlain()) return litLayers(texture, point, surface, rawNormal, ray, hit, weight, state, lightCache, maps);
     glm::dvec3 local;
-    const TextureBlend blend = blendAt(texture, point, {ray.at(hit.distance), rawNormal, ray.direction}, local);
+    const TextureBlend blend = blendAt(texture, point, surface, local);
     if (!blend.current) return {};
     const EnclosingMaps inner{&texture.pattern, maps};
-    Radiance r = textureColor(*blend.current, local, rawNormal, ray, hit, weight, state, lightCache, &inner);
+    Radiance r = textureColor(*blend.current, local, surface, rawNormal, ray, hit, weight, state, lightCache, &inner);
     if (!blend.previous) return r;
-    const Radiance other = textureColor(*blend.previous, local, rawNormal, ray, hit, weight, state, lightCache, &inner);
+    const Radiance other =
+        textureColor(*blend.previous, local, surface, rawNormal, ray, hit, weight, state, lightCache, &inner);
     const double w = blend.currentWeight;
     return {w * r.rgb + (1.0 - w) * other.rgb, w * r.transmit + (1.0 - w) * other.transmit};
 }
 
 // The layer's normal bent in the space of the texture maps it was picked from: carried into each,
 // outermost first, and back out, innermost first.
-glm::dvec3 Tracer::bentInMaps(const Normal& normal, const glm::dvec3& point, const glm::dvec3& rawNormal,
-                              const EnclosingMaps* maps) const {
+glm::dvec3 Tracer::bentInMaps(const Normal& normal, const glm::dvec3& point, const SurfacePoint& surface,
+                              const glm::dvec3& rawNormal, const EnclosingMaps* maps) const {
     std::array<const Pattern*, 16> chain{};
     std::size_t depth = 0;
     for (const EnclosingMaps* m = maps; m && depth < chain.size(); m = m->outer) chain[depth++] = m->pattern;
     glm::dvec3 n = rawNormal;
     for (std::size_t i = depth; i-- > 0;) n = intoPatternSpace(*chain[i], n);
-    n = perturbedNormal(normal, point, n, lookup_);
+    n = perturbedNormal(normal, point, n, lookup_, &surface);
     for (std::size_t i = 0; i < depth; ++i) n = outOfPatternSpace(*chain[i], n);
     return n;
 }
 
 // POV-Ray's ComputeLightedTexture: each layer adds its own lit colour, seen through the layers above
 // it; then the light passing through all of them (refraction), then each layer's reflection.
-Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
-                                   const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                                   std::vector<std::optional<glm::dvec3>>& lightCache, const EnclosingMaps* maps) const {
+Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& texturePoint, const SurfacePoint& surface,
+                                   const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
+                                   const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache,
+                                   const EnclosingMaps* maps) const {
+    // Light, shadows, reflection and refraction start where the ray met the surface, wherever the
+    // texture was looked up.
+    const glm::dvec3& point = surface.point;
     const Appearance& appearance = appearances_.of(hit.primitive);
     const double adcBailout = scene_.globals.adcBailout;
     struct LayerReflection {
@@ -381,16 +402,14 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
     double clearness = 1.0;
     const std::vector<const Texture*> layers = layersTopFirst(texture);
     glm::dvec3 topNormal = rawNormal;
-    // `point` is where the patterns are looked up (in a texture map's entry, in the map's space);
-    // light, shadows and the rays onwards start from the hit itself, as in POV-Ray.
-    const SurfacePoint surface{ray.at(hit.distance), rawNormal, ray.direction};
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
         const Finish& finish = layer->finish;
-        const glm::dvec3 normal = layer->normal ? bentInMaps(*layer->normal, point, rawNormal, maps) : rawNormal;
+        const glm::dvec3 normal =
+            layer->normal ? bentInMaps(*layer->normal, texturePoint, surface, rawNormal, maps) : rawNormal;
         if (layer == layers.front()) topNormal = normal;
         // As in POV-Ray, slope and aoi read the unperturbed normal, whatever the layer's normal does.
-        const Color pigment = pigmentColor(layer->pigment, point, lookup_, &surface);
+        const Color pigment = pigmentColor(layer->pigment, texturePoint, lookup_, &surface);
 
         const double cosIncidence = -glm::dot(ray.direction, normal);
         Reflectivity reflection = reflectivity(finish.reflection, cosIncidence, relativeIor(state, appearance.interior),
@@ -404,7 +423,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
         own += pigment.rgb * finish.emission * layerOpacity;
         if (finish.diffuse != 0.0 || finish.backsideDiffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0) {
             for (std::size_t i = 0; i < scene_.lights.size(); ++i)
-                own += lightContribution(i, finish, surface.point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
+                own += lightContribution(i, finish, point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
                                          lightCache);
         }
         result.rgb += own * filter;
@@ -418,7 +437,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
     if (clearness > adcBailout) {
         const Interior* interior = appearance.interior;
         const double throughWeight = weight * brightest(glm::abs(filter));
-        const Radiance through = refract(layers.front()->finish, interior, surface.point, ray, topNormal, rawNormal,
+        const Radiance through = refract(layers.front()->finish, interior, point, ray, topNormal, rawNormal,
                                          throughWeight, state, totalReflection);
         glm::dvec3 fade(1.0);
         if (state.interiors.contains(interior)) fade = interiorFade(*interior, hit.distance, false);
@@ -434,7 +453,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& poi
         if (totalReflection && glm::all(glm::lessThanEqual(glm::abs(topNormal - layer.normal), glm::dvec3(kEpsilon))))
             continue;  // the refraction already reflected along this normal
         if (layer.reflectivity.color == glm::dvec3(0.0)) continue;
-        const Radiance mirrored = reflect(*layer.finish, surface.point, ray, layer.normal, rawNormal, layer.reflectivity.weight, state);
+        const Radiance mirrored = reflect(*layer.finish, point, ray, layer.normal, rawNormal, layer.reflectivity.weight, state);
         const double exponent = layer.finish->reflection.exponent;
         glm::dvec3 seen = mirrored.rgb;
         if (exponent != 1.0) seen = glm::pow(seen, glm::dvec3(1.0 / exponent));
@@ -586,20 +605,19 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     std::int64_t& blocker = blockers.byLight[std::size_t(&light - scene_.lights.data())];
     auto filterAt = [&](const Hit& hit) {
         const bool fromInside = glm::dot(hit.normal, ray.direction) > 0.0;
-        const glm::dvec3 point = ray.at(hit.distance);
-        const WeightedTextures textures = texturesAt(hit, point, fromInside);
-        // POV-Ray turns the normal to face the shadow ray here too, for slope and aoi.
-        const SurfacePoint surface{point, fromInside ? -hit.normal : hit.normal, ray.direction};
+        const SurfacePoint surface = surfaceAt(ray, hit, fromInside ? -hit.normal : hit.normal);
+        const glm::dvec3 texturePoint = hit.primitive->uvMapping ? uvPoint(surface) : surface.point;
+        const WeightedTextures textures = texturesAt(hit, surface.point, fromInside);
         glm::dvec3 sum(0.0);
         for (int i = 0; i < textures.count; ++i)
-            sum += double(textures.weights[i]) * shadowFilter(*textures.textures[i], point, surface, hit, interiors);
+            sum += double(textures.weights[i]) * shadowFilter(*textures.textures[i], texturePoint, surface, hit, interiors);
         return sum;
     };
     threadStatistics().countRay(RayKind::Shadow);
     if (blocker >= 0) {
         const auto found = povtrace::nearestHit(*drawn_[blocker].object, ray, kShadowTolerance, distance);
         const bool blocks = found && found->distance < distance - kShadowTolerance &&
-                            isBlack(filterAt({found->object, found->distance, found->normal, found->element}));
+                            isBlack(filterAt({found->object, found->distance, found->normal, found->element, found->localPoint}));
         threadStatistics().countTest(Extra::ShadowCacheHit, blocks);
         if (blocks) return glm::dvec3(0.0);
     }
@@ -650,7 +668,8 @@ glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point,
                (1.0 - blend.currentWeight) * shadowFilter(*blend.previous, local, surface, hit, interiors);
     }
     glm::dvec3 through(1.0);
-    for (const Texture* layer : layersTopFirst(texture)) through *= transmittance(pigmentColor(layer->pigment, point, lookup_, &surface));
+    for (const Texture* layer : layersTopFirst(texture))
+        through *= transmittance(pigmentColor(layer->pigment, point, lookup_, &surface));
     const Interior* interior = appearances_.of(hit.primitive).interior;
     if (interiors.contains(interior)) through *= interiorFade(*interior, hit.distance, true);
     return through;

@@ -74,7 +74,10 @@ private:
         double distance = 0.0;
         glm::dvec3 normal{0.0};  // as the geometry gives it: out of the solid
         int element = -1;        // the triangle of a mesh
+        glm::dvec3 localPoint{0.0};  // the hit in the primitive's own space, for its uv coordinates
     };
+    // What the textures of the hit are looked up on: the surface at the hit, with its uv coordinates.
+    SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, const glm::dvec3& normal) const;
     // The textures drawn where the ray hit and how much each counts: the interior texture seen from
     // inside, a mesh face's own texture or its three textures weighted by the corners' nearness
     // (POV-Ray's Determine_Textures), or the object's.
@@ -102,20 +105,24 @@ private:
 
     // The lit colour of the surface a ray hit.
     Radiance surfaceColor(const Ray& ray, const Hit& hit, double weight, const RayState& state) const;
+    // `point` is where the texture is looked up (in its pattern's space inside texture maps, <u, v, 0>
+    // for uv-mapped objects); `surface` is where the ray met the surface, in world space.
     // The texture maps a texture was picked from, innermost first: a layer's normal is bent in
     // their space (POV-Ray's list of warps).
     struct EnclosingMaps {
         const Pattern* pattern = nullptr;
         const EnclosingMaps* outer = nullptr;
     };
-    Radiance textureColor(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal,
-                          const Ray& ray, const Hit& hit, double weight, const RayState& state,
-                          std::vector<std::optional<glm::dvec3>>& lightCache, const EnclosingMaps* maps = nullptr) const;
-    Radiance litLayers(const Texture& texture, const glm::dvec3& point, const glm::dvec3& rawNormal, const Ray& ray,
-                       const Hit& hit, double weight, const RayState& state,
-                       std::vector<std::optional<glm::dvec3>>& lightCache, const EnclosingMaps* maps) const;
-    glm::dvec3 bentInMaps(const Normal& normal, const glm::dvec3& point, const glm::dvec3& rawNormal,
-                          const EnclosingMaps* maps) const;
+    Radiance textureColor(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                          const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
+                          const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache,
+                          const EnclosingMaps* maps = nullptr) const;
+    Radiance litLayers(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
+                       const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
+                       const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache,
+                       const EnclosingMaps* maps) const;
+    glm::dvec3 bentInMaps(const Normal& normal, const glm::dvec3& point, const SurfacePoint& surface,
+                          const glm::dvec3& rawNormal, const EnclosingMaps* maps) const;
     glm::dvec3 lightContribution(std::size_t lightIndex, const Finish& finish, const glm::dvec3& point,
                                  const Ray& eye, const glm::dvec3& normal, const glm::dvec3& pigment,
                                  double layerOpacity, const Appearance& appearance, const RayState& state,
