@@ -5,6 +5,7 @@
 
 #include "geometry/bicubic_patch_hits.h"
 #include "scene/scene.h"
+#include "tests/shape_test_support.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -29,23 +30,16 @@ const BicubicPatch kFlat = patchOf([](int, int) { return 0.0; }, 3, 3);
 // An arch along u: control heights 0, 2, 2, 0, so the surface peaks at 1.5 for u = 1/2, x = 1.5.
 const auto kArchHeight = [](int i, int) { return (i == 1 || i == 2) ? 2.0 : 0.0; };
 
-std::vector<LocalHit> hitsOf(const BicubicPatch& patch, const Ray& ray) {
-    std::vector<LocalHit> hits;
-    bicubicPatchHits(patch, ray, 1e-9, INFINITY, hits);
-    std::sort(hits.begin(), hits.end(), [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
-    return hits;
-}
-
 TEST(BicubicPatch, FlatNetIsHitInsideItsSquareOnly) {
-    const auto hits = hitsOf(kFlat, Ray{{1.2, 5, 0.7}, {0, -1, 0}});
+    const auto hits = sortedHits(kFlat, Ray{{1.2, 5, 0.7}, {0, -1, 0}});
     ASSERT_EQ(hits.size(), 1u);
     EXPECT_NEAR(hits[0].distance, 5.0, 1e-12);
     const glm::dvec3 n = glm::normalize(hits[0].normal);
     // dP/du = +x, dP/dv = +z: their cross product points down.
     EXPECT_NEAR(n.y, -1.0, 1e-12);
-    EXPECT_TRUE(hitsOf(kFlat, Ray{{3.2, 5, 0.7}, {0, -1, 0}}).empty());
-    EXPECT_TRUE(hitsOf(kFlat, Ray{{1.2, 5, -0.1}, {0, -1, 0}}).empty());
-    EXPECT_TRUE(hitsOf(kFlat, Ray{{1.2, 5, 0.7}, {1, 0, 0}}).empty());
+    EXPECT_TRUE(sortedHits(kFlat, Ray{{3.2, 5, 0.7}, {0, -1, 0}}).empty());
+    EXPECT_TRUE(sortedHits(kFlat, Ray{{1.2, 5, -0.1}, {0, -1, 0}}).empty());
+    EXPECT_TRUE(sortedHits(kFlat, Ray{{1.2, 5, 0.7}, {1, 0, 0}}).empty());
 }
 
 TEST(BicubicPatch, NetMathMatchesTheBernsteinForm) {
@@ -68,7 +62,7 @@ TEST(BicubicPatch, NetMathMatchesTheBernsteinForm) {
 
 TEST(BicubicPatch, UnsubdividedArchIsTwoFlatTriangles) {
     // No steps: the whole patch is the triangles between its corners, all at y = 0.
-    const auto hits = hitsOf(patchOf(kArchHeight, 0, 0), Ray{{2.0, 5, 1.0}, {0, -1, 0}});
+    const auto hits = sortedHits(patchOf(kArchHeight, 0, 0), Ray{{2.0, 5, 1.0}, {0, -1, 0}});
     ASSERT_EQ(hits.size(), 1u);
     EXPECT_NEAR(hits[0].distance, 5.0, 1e-12);
     // On the triangle (0,0) (1,1) (1,0) in (u, v) the hit has weights 1/3 for u = 0 and 2/3 for u = 1,
@@ -82,16 +76,16 @@ TEST(BicubicPatch, UnsubdividedArchIsTwoFlatTriangles) {
 TEST(BicubicPatch, StepsBringTheTrianglesToTheSurface) {
     // One level of halving in u puts corners on the crest (1.5, 1.5): the low half's triangles lie in
     // the plane y = x.
-    const auto hits = hitsOf(patchOf(kArchHeight, 1, 0), Ray{{1.2, 5, 1.0}, {0, -1, 0}});
+    const auto hits = sortedHits(patchOf(kArchHeight, 1, 0), Ray{{1.2, 5, 1.0}, {0, -1, 0}});
     ASSERT_EQ(hits.size(), 1u);
     EXPECT_NEAR(hits[0].distance, 3.8, 1e-12);
     // Flat enough at once (2 < 3): the steps are not used.
-    const auto flat = hitsOf(patchOf(kArchHeight, 1, 0, 3.0), Ray{{1.2, 5, 1.0}, {0, -1, 0}});
+    const auto flat = sortedHits(patchOf(kArchHeight, 1, 0, 3.0), Ray{{1.2, 5, 1.0}, {0, -1, 0}});
     ASSERT_EQ(flat.size(), 1u);
     EXPECT_NEAR(flat[0].distance, 5.0, 1e-12);
     // Up from below the arch meets it once; across it, in x, twice.
-    EXPECT_EQ(hitsOf(patchOf(kArchHeight, 3, 3), Ray{{0.2, -1, 1.3}, {0, 1, 0}}).size(), 1u);
-    EXPECT_EQ(hitsOf(patchOf(kArchHeight, 3, 3), Ray{{-1, 0.5, 1.3}, {1, 0, 0}}).size(), 2u);
+    EXPECT_EQ(sortedHits(patchOf(kArchHeight, 3, 3), Ray{{0.2, -1, 1.3}, {0, 1, 0}}).size(), 1u);
+    EXPECT_EQ(sortedHits(patchOf(kArchHeight, 3, 3), Ray{{-1, 0.5, 1.3}, {1, 0, 0}}).size(), 2u);
 }
 
 TEST(BicubicPatch, HasASurfaceButNoInside) {

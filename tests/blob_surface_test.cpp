@@ -6,6 +6,7 @@
 #include "geometry/blob_surface.h"
 #include "geometry/bounds.h"
 #include "geometry/intersect.h"
+#include "tests/shape_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -44,28 +45,12 @@ SceneObject blobOf(double threshold, std::vector<BlobComponent> components) {
     return o;
 }
 
-std::vector<double> distances(const SceneObject& o, const Ray& ray) {
-    std::vector<SurfaceHit> hits;
-    allHits(o, ray, 1e-9, INFINITY, hits);
-    std::vector<double> result;
-    for (const auto& hit : hits) result.push_back(hit.distance);
-    std::sort(result.begin(), result.end());
-    return result;
-}
-
-void expectDirection(const glm::dvec3& actual, const glm::dvec3& expected) {
-    const glm::dvec3 a = glm::normalize(actual), e = glm::normalize(expected);
-    EXPECT_NEAR(a.x, e.x, 1e-9);
-    EXPECT_NEAR(a.y, e.y, 1e-9);
-    EXPECT_NEAR(a.z, e.z, 1e-9);
-}
-
 // Where one component of strength 1 and radius 1 reaches threshold 0.5.
 const double kReach = std::sqrt(1 - std::sqrt(0.5));
 
 TEST(BlobSurface, SingleSphere) {
     const SceneObject blob = blobOf(0.5, {sphere({0, 0, 0}, 1, 1)});
-    const auto d = distances(blob, Ray{{0, 0, -5}, {0, 0, 1}});
+    const auto d = hitDistances(blob, Ray{{0, 0, -5}, {0, 0, 1}});
     ASSERT_EQ(d.size(), 2u);
     EXPECT_NEAR(d[0], 5 - kReach, 1e-9);
     EXPECT_NEAR(d[1], 5 + kReach, 1e-9);
@@ -73,8 +58,8 @@ TEST(BlobSurface, SingleSphere) {
     ASSERT_TRUE(hit);
     expectDirection(hit->normal, {0, 0, -1});
     // A direction of length 2 halves the distances.
-    EXPECT_NEAR(distances(blob, Ray{{0, 0, -5}, {0, 0, 2}})[0], (5 - kReach) / 2, 1e-9);
-    EXPECT_TRUE(distances(blob, Ray{{0, 0.6, -5}, {0, 0, 1}}).empty());
+    EXPECT_NEAR(hitDistances(blob, Ray{{0, 0, -5}, {0, 0, 2}})[0], (5 - kReach) / 2, 1e-9);
+    EXPECT_TRUE(hitDistances(blob, Ray{{0, 0.6, -5}, {0, 0, 1}}).empty());
     EXPECT_TRUE(inside(blob, {0, 0, 0}));
     EXPECT_TRUE(inside(blob, {0.5, 0, 0}));
     EXPECT_FALSE(inside(blob, {0.6, 0, 0}));
@@ -84,7 +69,7 @@ TEST(BlobSurface, TwoSpheresMerge) {
     // Beyond x = -0.5 only the left sphere reaches: (1 - (x + 0.5)^2)^2 = 0.6.
     const SceneObject blob = blobOf(0.6, {sphere({-0.5, 0, 0}, 1, 1), sphere({0.5, 0, 0}, 1, 1)});
     const double edge = 0.5 + std::sqrt(1 - std::sqrt(0.6));
-    const auto d = distances(blob, Ray{{-5, 0, 0}, {1, 0, 0}});
+    const auto d = hitDistances(blob, Ray{{-5, 0, 0}, {1, 0, 0}});
     ASSERT_EQ(d.size(), 2u);
     EXPECT_NEAR(d[0], 5 - edge, 1e-9);
     EXPECT_NEAR(d[1], 5 + edge, 1e-9);
@@ -95,11 +80,11 @@ TEST(BlobSurface, TwoSpheresMerge) {
 TEST(BlobSurface, NegativeStrengthSubtracts) {
     // 2 - 1 of the same reach leaves the single sphere's field.
     const SceneObject blob = blobOf(0.5, {sphere({0, 0, 0}, 1, 2), sphere({0, 0, 0}, 1, -1)});
-    const auto d = distances(blob, Ray{{0, 0, -5}, {0, 0, 1}});
+    const auto d = hitDistances(blob, Ray{{0, 0, -5}, {0, 0, 1}});
     ASSERT_EQ(d.size(), 2u);
     EXPECT_NEAR(d[0], 5 - kReach, 1e-9);
     // A negative component alone has no surface.
-    EXPECT_TRUE(distances(blobOf(0.5, {sphere({0, 0, 0}, 1, -1)}), Ray{{0, 0, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(hitDistances(blobOf(0.5, {sphere({0, 0, 0}, 1, -1)}), Ray{{0, 0, -5}, {0, 0, 1}}).empty());
 }
 
 TEST(BlobSurface, CylinderAndItsRoundedEnds) {
@@ -114,7 +99,7 @@ TEST(BlobSurface, CylinderAndItsRoundedEnds) {
     ASSERT_TRUE(end);
     EXPECT_NEAR(end->distance, 4 - kReach, 1e-9);
     expectDirection(end->normal, {-1, 0, 0});
-    EXPECT_EQ(distances(blob, Ray{{-5, 0, 0}, {1, 0, 0}}).size(), 2u);
+    EXPECT_EQ(hitDistances(blob, Ray{{-5, 0, 0}, {1, 0, 0}}).size(), 2u);
     EXPECT_TRUE(inside(blob, {1.2, 0, 0}));
     EXPECT_FALSE(inside(blob, {1.6, 0, 0}));
 }

@@ -5,6 +5,7 @@
 #include "geometry/corner_weights.h"
 #include "geometry/intersect.h"
 #include "geometry/roots.h"
+#include "tests/shape_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -18,15 +19,6 @@ SceneObject object(Shape shape, Transform transform = {}) {
     o.shape = std::move(shape);
     o.transform = transform;
     return o;
-}
-
-std::vector<double> distances(const SceneObject& o, const Ray& ray) {
-    std::vector<SurfaceHit> hits;
-    allHits(o, ray, 1e-9, INFINITY, hits);
-    std::vector<double> result;
-    for (const auto& hit : hits) result.push_back(hit.distance);
-    std::sort(result.begin(), result.end());
-    return result;
 }
 
 void expectVec(const glm::dvec3& actual, const glm::dvec3& expected, double tolerance = 1e-9) {
@@ -48,13 +40,13 @@ TEST(Roots, FindsEachRealRootInTheInterval) {
 
 TEST(Sphere, HitsBothSidesMissesAndGrazes) {
     const SceneObject s = object(Sphere{{0, 0, 0}, 1});
-    const auto d = distances(s, kAlongZ);
+    const auto d = hitDistances(s, kAlongZ);
     ASSERT_EQ(d.size(), 2u);
     EXPECT_NEAR(d[0], 4, 1e-12);
     EXPECT_NEAR(d[1], 6, 1e-12);
-    EXPECT_TRUE(distances(s, Ray{{0, 2, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(hitDistances(s, Ray{{0, 2, -5}, {0, 0, 1}}).empty());
     // A ray touching the sphere meets it where it touches.
-    const auto grazing = distances(s, Ray{{0, 1, -5}, {0, 0, 1}});
+    const auto grazing = hitDistances(s, Ray{{0, 1, -5}, {0, 0, 1}});
     ASSERT_FALSE(grazing.empty());
     EXPECT_NEAR(grazing[0], 5, 1e-6);
     const auto hit = nearestHit(s, kAlongZ, 1e-9, INFINITY);
@@ -79,7 +71,7 @@ TEST(Plane, OneHitAndAHalfSpace) {
     const auto hit = nearestHit(p, Ray{{0, 5, 0}, {0, -1, 0}}, 1e-9, INFINITY);
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->distance, 4, 1e-12);
-    EXPECT_TRUE(distances(p, Ray{{0, 5, 0}, {1, 0, 0}}).empty());  // parallel
+    EXPECT_TRUE(hitDistances(p, Ray{{0, 5, 0}, {1, 0, 0}}).empty());  // parallel
     EXPECT_TRUE(inside(p, {0, 0, 0}));
     EXPECT_TRUE(inside(p, {0, 1, 0}));  // POV-Ray counts the plane itself in
     EXPECT_FALSE(inside(p, {0, 2, 0}));
@@ -87,12 +79,12 @@ TEST(Plane, OneHitAndAHalfSpace) {
 
 TEST(Box, SlabsNormalsAndFaces) {
     const SceneObject b = object(Box{{-1, -2, -3}, {1, 2, 3}});
-    const auto d = distances(b, kAlongZ);
+    const auto d = hitDistances(b, kAlongZ);
     ASSERT_EQ(d.size(), 2u);
     EXPECT_NEAR(d[0], 2, 1e-12);
     EXPECT_NEAR(d[1], 8, 1e-12);
     expectVec(nearestHit(b, Ray{{5, 0, 0}, {-1, 0, 0}}, 1e-9, INFINITY)->normal, {1, 0, 0});
-    EXPECT_TRUE(distances(b, Ray{{0, 3, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(hitDistances(b, Ray{{0, 3, -5}, {0, 0, 1}}).empty());
     EXPECT_TRUE(inside(b, {1, 0, 0}));  // faces count as inside
     EXPECT_FALSE(inside(b, {1.0001, 0, 0}));
     const SceneObject turned = object(Box{{-1, -1, -1}, {1, 1, 1}}, Transform::rotation({0, 45, 0}));
@@ -110,7 +102,7 @@ TEST(Cylinder, SideAndCaps) {
     EXPECT_NEAR(cap->distance, 4, 1e-12);
     expectVec(cap->normal, {0, 1, 0});
     const SceneObject open = object(Cylinder{{0, 0, 0}, {0, 1, 0}, 1, true});
-    EXPECT_TRUE(distances(open, Ray{{0.5, 5, 0}, {0, -1, 0}}).empty());
+    EXPECT_TRUE(hitDistances(open, Ray{{0.5, 5, 0}, {0, -1, 0}}).empty());
     EXPECT_TRUE(inside(open, {0, 0.5, 0}));  // open or not, the inside is the same
     EXPECT_FALSE(inside(c, {0, 1.5, 0}));
 }
@@ -127,20 +119,20 @@ TEST(Cone, SlopedSideNormal) {
 
 TEST(Disc, RingAndHalfSpaceInside) {
     const SceneObject d = object(Disc{{0, 0, 0}, {0, 1, 0}, 1, 0.5});
-    EXPECT_EQ(distances(d, Ray{{0.75, 5, 0}, {0, -1, 0}}).size(), 1u);
-    EXPECT_TRUE(distances(d, Ray{{0.25, 5, 0}, {0, -1, 0}}).empty());  // in the hole
-    EXPECT_TRUE(distances(d, Ray{{1.5, 5, 0}, {0, -1, 0}}).empty());
+    EXPECT_EQ(hitDistances(d, Ray{{0.75, 5, 0}, {0, -1, 0}}).size(), 1u);
+    EXPECT_TRUE(hitDistances(d, Ray{{0.25, 5, 0}, {0, -1, 0}}).empty());  // in the hole
+    EXPECT_TRUE(hitDistances(d, Ray{{1.5, 5, 0}, {0, -1, 0}}).empty());
     EXPECT_TRUE(inside(d, {5, -0.1, 0}));  // below its plane, however far out
 }
 
 TEST(Torus, FourCrossingsThroughTheMiddle) {
     const SceneObject t = object(Torus{2, 0.5, false});
-    const auto d = distances(t, Ray{{-5, 0, 0}, {1, 0, 0}});
+    const auto d = hitDistances(t, Ray{{-5, 0, 0}, {1, 0, 0}});
     ASSERT_EQ(d.size(), 4u);
     const double expected[] = {2.5, 3.5, 6.5, 7.5};
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(d[i], expected[i], 1e-7);
     expectVec(nearestHit(t, Ray{{-5, 0, 0}, {1, 0, 0}}, 1e-9, INFINITY)->normal, {-1, 0, 0}, 1e-6);
-    EXPECT_TRUE(distances(t, Ray{{0, 5, 0}, {0, -1, 0}}).empty());  // down the hole
+    EXPECT_TRUE(hitDistances(t, Ray{{0, 5, 0}, {0, -1, 0}}).empty());  // down the hole
     EXPECT_TRUE(inside(t, {2, 0, 0}));
     EXPECT_FALSE(inside(t, {0, 0, 0}));
 }
@@ -151,7 +143,7 @@ TEST(Triangle, PovRayNormalAndEdges) {
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->distance, 5, 1e-12);
     expectVec(hit->normal, {0, 1, 0});  // (C - A) x (B - A)
-    EXPECT_TRUE(distances(t, Ray{{0.9, 5, 0.9}, {0, -1, 0}}).empty());
+    EXPECT_TRUE(hitDistances(t, Ray{{0.9, 5, 0.9}, {0, -1, 0}}).empty());
     EXPECT_FALSE(inside(t, {0, -0.1, 0}));
 }
 
@@ -169,14 +161,14 @@ TEST(Polygon, OutlineWithAHole) {
     p.points = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}, {0, 0, 0},
                 {1, 1, 0}, {3, 1, 0}, {3, 3, 0}, {1, 3, 0}, {1, 1, 0}};
     const SceneObject o = object(p);
-    EXPECT_EQ(distances(o, Ray{{0.5, 0.5, -5}, {0, 0, 1}}).size(), 1u);
-    EXPECT_TRUE(distances(o, Ray{{2, 2, -5}, {0, 0, 1}}).empty());
-    EXPECT_TRUE(distances(o, Ray{{5, 2, -5}, {0, 0, 1}}).empty());
+    EXPECT_EQ(hitDistances(o, Ray{{0.5, 0.5, -5}, {0, 0, 1}}).size(), 1u);
+    EXPECT_TRUE(hitDistances(o, Ray{{2, 2, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(hitDistances(o, Ray{{5, 2, -5}, {0, 0, 1}}).empty());
 }
 
 TEST(Quadric, AnEllipsoid) {
     const SceneObject q = object(Quadric{{1, 4, 1}, {0, 0, 0}, {0, 0, 0}, -1});
-    const auto d = distances(q, Ray{{0, -5, 0}, {0, 1, 0}});
+    const auto d = hitDistances(q, Ray{{0, -5, 0}, {0, 1, 0}});
     ASSERT_EQ(d.size(), 2u);
     EXPECT_NEAR(d[0], 4.5, 1e-12);
     EXPECT_TRUE(inside(q, {0, 0.4, 0}));
@@ -192,7 +184,7 @@ TEST(Mesh, EveryTriangleAndTheInsideVector) {
     data->triangles = {a, b};
     Mesh mesh;
     mesh.data = data;
-    EXPECT_EQ(distances(object(mesh), Ray{{0, 5, 0}, {0, -1, 0}}).size(), 2u);
+    EXPECT_EQ(hitDistances(object(mesh), Ray{{0, 5, 0}, {0, -1, 0}}).size(), 2u);
     EXPECT_FALSE(inside(object(mesh), {0, 0.5, 0}));  // no inside_vector: no inside
     mesh.insideVector = glm::dvec3(0, 1, 0);
     EXPECT_TRUE(inside(object(mesh), {0, 0.5, 0}));  // one crossing upward
@@ -208,12 +200,12 @@ SceneObject csg(CsgKind kind, std::vector<SceneObject> children) {
 
 TEST(Csg, UnionMergeIntersectionDifference) {
     const SceneObject a = object(Sphere{{0, 0, 0}, 1}), b = object(Sphere{{0, 0, 1}, 1});
-    EXPECT_EQ(distances(csg(CsgKind::Union, {a, b}), kAlongZ).size(), 4u);
-    const auto merged = distances(csg(CsgKind::Merge, {a, b}), kAlongZ);
+    EXPECT_EQ(hitDistances(csg(CsgKind::Union, {a, b}), kAlongZ).size(), 4u);
+    const auto merged = hitDistances(csg(CsgKind::Merge, {a, b}), kAlongZ);
     ASSERT_EQ(merged.size(), 2u);
     EXPECT_NEAR(merged[0], 4, 1e-12);
     EXPECT_NEAR(merged[1], 7, 1e-12);
-    const auto both = distances(csg(CsgKind::Intersection, {a, b}), kAlongZ);
+    const auto both = hitDistances(csg(CsgKind::Intersection, {a, b}), kAlongZ);
     ASSERT_EQ(both.size(), 2u);
     EXPECT_NEAR(both[0], 5, 1e-12);
     EXPECT_NEAR(both[1], 6, 1e-12);
@@ -221,7 +213,7 @@ TEST(Csg, UnionMergeIntersectionDifference) {
     const auto hit = nearestHit(cut, kAlongZ, 1e-9, INFINITY);
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->distance, 4, 1e-12);
-    const auto all = distances(cut, kAlongZ);
+    const auto all = hitDistances(cut, kAlongZ);
     ASSERT_EQ(all.size(), 2u);
     EXPECT_NEAR(all[1], 5, 1e-12);  // where the second sphere begins
     EXPECT_TRUE(inside(cut, {0, 0, -0.5}));
@@ -234,19 +226,19 @@ TEST(Csg, ASubtractedUnionLosesItsInnerSurfaces) {
     const SceneObject overlapping = csg(CsgKind::Union, {object(Sphere{{0, 0, -0.5}, 1}), object(Sphere{{0, 0, 0.5}, 1})});
     const Ray along{{0, 0, -5}, {0, 0, 1}};
     // The union alone: both spheres' four crossings.
-    EXPECT_EQ(distances(overlapping, along), (std::vector<double>{3.5, 4.5, 5.5, 6.5}));
+    EXPECT_EQ(hitDistances(overlapping, along), (std::vector<double>{3.5, 4.5, 5.5, 6.5}));
     // Cut out of a box: only where the ray leaves the box's solid part for the hole and back.
     const SceneObject pierced = csg(CsgKind::Difference, {object(Box{{-2, -2, -2}, {2, 2, 2}}), overlapping});
-    EXPECT_EQ(distances(pierced, along), (std::vector<double>{3.0, 3.5, 6.5, 7.0}));
+    EXPECT_EQ(hitDistances(pierced, along), (std::vector<double>{3.0, 3.5, 6.5, 7.0}));
     // Inverted with `inverse`, the same.
     SceneObject inverted = overlapping;
     inverted.inverse = true;
-    EXPECT_EQ(distances(inverted, along), (std::vector<double>{3.5, 6.5}));
+    EXPECT_EQ(hitDistances(inverted, along), (std::vector<double>{3.5, 6.5}));
     // Inverted twice (subtracted from a subtracted difference) it stays a merge.
     const SceneObject twice = csg(CsgKind::Difference,
                                   {object(Box{{-3, -3, -3}, {3, 3, 3}}),
                                    csg(CsgKind::Difference, {object(Box{{-2, -2, -2}, {2, 2, 2}}), overlapping})});
-    EXPECT_EQ(distances(twice, along), (std::vector<double>{2.0, 3.0, 3.5, 6.5, 7.0, 8.0}));
+    EXPECT_EQ(hitDistances(twice, along), (std::vector<double>{2.0, 3.0, 3.5, 6.5, 7.0, 8.0}));
 }
 
 TEST(Csg, InverseAndClipping) {
@@ -256,7 +248,7 @@ TEST(Csg, InverseAndClipping) {
     expectVec(nearestHit(s, kAlongZ, 1e-9, INFINITY)->normal, {0, 0, 1});  // faces inward
     SceneObject clipped = object(Sphere{{0, 0, 0}, 1});
     clipped.clippedBy.push_back(object(Plane{{0, 0, 1}, 0}));  // keeps z < 0
-    const auto d = distances(clipped, kAlongZ);
+    const auto d = hitDistances(clipped, kAlongZ);
     ASSERT_EQ(d.size(), 1u);
     EXPECT_NEAR(d[0], 4, 1e-12);
     EXPECT_FALSE(inside(clipped, {0, 0, 0.5}));

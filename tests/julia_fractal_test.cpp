@@ -2,6 +2,7 @@
 // inside test are known by hand; bounding radii follow POV-Ray's rule.
 
 #include "geometry/julia_fractal_hits.h"
+#include "tests/shape_test_support.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -20,16 +21,9 @@ JuliaFractal ball(JuliaFunction function = JuliaFunction::Sqr) {
     return j;
 }
 
-std::vector<LocalHit> hitsOf(const JuliaFractal& j, const Ray& ray) {
-    std::vector<LocalHit> hits;
-    juliaFractalHits(j, ray, 1e-9, INFINITY, hits);
-    std::sort(hits.begin(), hits.end(), [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
-    return hits;
-}
-
 TEST(JuliaFractal, ZeroParameterSquareIsTheUnitBall) {
     // |q|^(2^20) stays below the exit value 1 + 1e-7 squared only just inside |q| = 1.
-    const auto hits = hitsOf(ball(), Ray{{0.6, 0, -5}, {0, 0, 1}});
+    const auto hits = sortedHits(ball(), Ray{{0.6, 0, -5}, {0, 0, 1}});
     ASSERT_GE(hits.size(), 1u);
     EXPECT_NEAR(hits[0].distance, 4.2, 1e-5);
     const glm::dvec3 n = glm::normalize(hits[0].normal);
@@ -38,20 +32,20 @@ TEST(JuliaFractal, ZeroParameterSquareIsTheUnitBall) {
 }
 
 TEST(JuliaFractal, CubeOfZeroParameterIsTheUnitBallToo) {
-    const auto hits = hitsOf(ball(JuliaFunction::Cube), Ray{{0, 0, -5}, {0, 0, 1}});
+    const auto hits = sortedHits(ball(JuliaFunction::Cube), Ray{{0, 0, -5}, {0, 0, 1}});
     ASSERT_GE(hits.size(), 1u);
     EXPECT_NEAR(hits[0].distance, 4.0, 1e-5);
 }
 
 TEST(JuliaFractal, DistancesAreInTheRaysOwnUnits) {
-    const auto hits = hitsOf(ball(), Ray{{0, 0, -5}, {0, 0, 2}});
+    const auto hits = sortedHits(ball(), Ray{{0, 0, -5}, {0, 0, 2}});
     ASSERT_GE(hits.size(), 1u);
     EXPECT_NEAR(hits[0].distance, 2.0, 1e-5);
 }
 
 TEST(JuliaFractal, MissesOutsideTheBall) {
-    EXPECT_TRUE(hitsOf(ball(), Ray{{1.2, 0, -5}, {0, 0, 1}}).empty());
-    EXPECT_TRUE(hitsOf(ball(), Ray{{0, 0, 5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(sortedHits(ball(), Ray{{1.2, 0, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(sortedHits(ball(), Ray{{0, 0, 5}, {0, 0, 1}}).empty());
 }
 
 TEST(JuliaFractal, InsideTest) {

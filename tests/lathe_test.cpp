@@ -4,6 +4,7 @@
 #include "geometry/lathe.h"
 #include "geometry/polynomial_solver.h"
 #include "geometry/sor.h"
+#include "tests/shape_test_support.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -14,31 +15,6 @@
 
 namespace povtrace {
 namespace {
-
-std::vector<LocalHit> sorted(std::vector<LocalHit> hits) {
-    std::sort(hits.begin(), hits.end(), [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
-    return hits;
-}
-
-std::vector<LocalHit> hitsOf(const Lathe& lathe, const Ray& ray) {
-    std::vector<LocalHit> hits;
-    latheHits(lathe, ray, 1e-9, INFINITY, hits);
-    return sorted(hits);
-}
-
-std::vector<LocalHit> hitsOf(const Sor& sor, const Ray& ray) {
-    std::vector<LocalHit> hits;
-    sorHits(sor, ray, 1e-9, INFINITY, hits);
-    return sorted(hits);
-}
-
-// Same direction, whatever the lengths.
-void expectDirection(const glm::dvec3& actual, const glm::dvec3& expected, double tolerance = 1e-9) {
-    const glm::dvec3 a = glm::normalize(actual), e = glm::normalize(expected);
-    EXPECT_NEAR(a.x, e.x, tolerance);
-    EXPECT_NEAR(a.y, e.y, tolerance);
-    EXPECT_NEAR(a.z, e.z, tolerance);
-}
 
 // ---- The solver
 
@@ -92,32 +68,32 @@ Lathe linearCylinder() {
 TEST(Lathe, LinearSideAndEnds) {
     const Lathe lathe = linearCylinder();
     // A level ray through the axis: the side at z = -1 and z = 1, normals out.
-    const auto side = hitsOf(lathe, Ray{{0, 1, -5}, {0, 0, 1}});
+    const auto side = sortedHits(lathe, Ray{{0, 1, -5}, {0, 0, 1}});
     ASSERT_EQ(side.size(), 2u);
     EXPECT_NEAR(side[0].distance, 4, 1e-12);
     EXPECT_NEAR(side[1].distance, 6, 1e-12);
     expectDirection(side[0].normal, {0, 0, -1});
     expectDirection(side[1].normal, {0, 0, 1});
     // Straight down at radius 0.5: the top (w = 0.5 along <1,2> to <0,2>), then the bottom.
-    const auto ends = hitsOf(lathe, Ray{{0.5, 5, 0}, {0, -1, 0}});
+    const auto ends = sortedHits(lathe, Ray{{0.5, 5, 0}, {0, -1, 0}});
     ASSERT_EQ(ends.size(), 2u);
     EXPECT_NEAR(ends[0].distance, 3, 1e-12);
     EXPECT_NEAR(ends[1].distance, 5, 1e-12);
     expectDirection(ends[0].normal, {0, 1, 0});
     expectDirection(ends[1].normal, {0, -1, 0});
     // Distances are in units of the direction given.
-    const auto half = hitsOf(lathe, Ray{{0, 1, -5}, {0, 0, 2}});
+    const auto half = sortedHits(lathe, Ray{{0, 1, -5}, {0, 0, 2}});
     ASSERT_EQ(half.size(), 2u);
     EXPECT_NEAR(half[0].distance, 2, 1e-12);
 }
 
 TEST(Lathe, LinearMisses) {
     const Lathe lathe = linearCylinder();
-    EXPECT_TRUE(hitsOf(lathe, Ray{{0, 2.5, -5}, {0, 0, 1}}).empty());  // above it
-    EXPECT_TRUE(hitsOf(lathe, Ray{{1.2, 1, -5}, {0, 0, 1}}).empty());  // beside it
-    EXPECT_TRUE(hitsOf(lathe, Ray{{0, 1, -5}, {0, 0, -1}}).empty());   // away from it
+    EXPECT_TRUE(sortedHits(lathe, Ray{{0, 2.5, -5}, {0, 0, 1}}).empty());  // above it
+    EXPECT_TRUE(sortedHits(lathe, Ray{{1.2, 1, -5}, {0, 0, 1}}).empty());  // beside it
+    EXPECT_TRUE(sortedHits(lathe, Ray{{0, 1, -5}, {0, 0, -1}}).empty());   // away from it
     // From inside, only the way out.
-    const auto out = hitsOf(lathe, Ray{{0, 1, 0}, {1, 0, 0}});
+    const auto out = sortedHits(lathe, Ray{{0, 1, 0}, {1, 0, 0}});
     ASSERT_EQ(out.size(), 1u);
     EXPECT_NEAR(out[0].distance, 1, 1e-12);
 }
@@ -141,7 +117,7 @@ Lathe cubicWaist() {
 }
 
 TEST(Lathe, CubicLevelRayAtTheWaist) {
-    const auto hits = hitsOf(cubicWaist(), Ray{{-5, 0.5, 0}, {1, 0, 0}});
+    const auto hits = sortedHits(cubicWaist(), Ray{{-5, 0.5, 0}, {1, 0, 0}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 5 - 0.875, 1e-9);
     EXPECT_NEAR(hits[1].distance, 5 + 0.875, 1e-9);
@@ -151,13 +127,13 @@ TEST(Lathe, CubicLevelRayAtTheWaist) {
 TEST(Lathe, CubicSlantedRayAndItsNormal) {
     // Aimed at the surface point at height 0.25, radius 0.90625, on the -z side.
     const glm::dvec3 target(0, 0.25, -0.90625), origin(0, 0.75, -5);
-    const auto hits = hitsOf(cubicWaist(), Ray{origin, target - origin});
+    const auto hits = sortedHits(cubicWaist(), Ray{origin, target - origin});
     ASSERT_FALSE(hits.empty());
     EXPECT_NEAR(hits[0].distance, 1, 1e-9);
     // The radius falls by 0.25 per unit of height there: the normal leans up by that.
     expectDirection(hits[0].normal, {0, 0.25, -1});
     // The open tube has no ends: a ray down the axis meets nothing.
-    EXPECT_TRUE(hitsOf(cubicWaist(), Ray{{0, 5, 0}, {0, -1, 0}}).empty());
+    EXPECT_TRUE(sortedHits(cubicWaist(), Ray{{0, 5, 0}, {0, -1, 0}}).empty());
 }
 
 TEST(Lathe, CubicInside) {
@@ -178,7 +154,7 @@ TEST(Lathe, TraceWickerBottleAsPovRay) {
                      {0.055415, 0.850493}, {0.103601, 0.951684}, {0.072280, 0.990234}, {0.038549, 0.963731},
                      {0.062643, 0.619197}, {0.277073, 0.257798}, {0.185518, 0.038549}, {0.014456, 0.060233},
                      {0.036140, 0.004819}, {0.228886, 0.036140}, {0.293938, 0.279482}};
-    const auto hits = hitsOf(bottle, Ray{{1, 0.02, 0}, {-1, 0, 0}});
+    const auto hits = sortedHits(bottle, Ray{{1, 0.02, 0}, {-1, 0, 0}});
     ASSERT_FALSE(hits.empty());
     EXPECT_NEAR(1 - hits[0].distance, 10.34900 / 50, 0.000005 / 50);
     expectDirection(hits[0].normal, {0.4616, -0.8871, 0}, 1e-4);
@@ -202,19 +178,19 @@ Sor widening() {
 
 TEST(Sor, SideCapsAndNormals) {
     // Level at height 0.5: |x| = sqrt 1.5, the normal <x, -1/2, z>.
-    const auto level = hitsOf(widening(), Ray{{-5, 0.5, 0}, {1, 0, 0}});
+    const auto level = sortedHits(widening(), Ray{{-5, 0.5, 0}, {1, 0, 0}});
     ASSERT_EQ(level.size(), 2u);
     EXPECT_NEAR(level[0].distance, 5 - std::sqrt(1.5), 1e-9);
     expectDirection(level[0].normal, {-std::sqrt(1.5), -0.5, 0});
     // Up the slope: (t - 5)^2 = 1 + 0.2 t meets the side at t = 3.68226 (the other root is above the
     // top), then the top cap at t = 5.
-    const auto slanted = hitsOf(widening(), Ray{{0, 0, -5}, {0, 0.2, 1}});
+    const auto slanted = sortedHits(widening(), Ray{{0, 0, -5}, {0, 0.2, 1}});
     ASSERT_EQ(slanted.size(), 2u);
     EXPECT_NEAR(slanted[0].distance, (10.2 - std::sqrt(10.2 * 10.2 - 96)) / 2, 1e-9);
     EXPECT_NEAR(slanted[1].distance, 5, 1e-12);
     expectDirection(slanted[1].normal, {0, 1, 0});
     // Straight down: top cap, base cap (normal down).
-    const auto down = hitsOf(widening(), Ray{{0.5, 3, 0}, {0, -1, 0}});
+    const auto down = sortedHits(widening(), Ray{{0.5, 3, 0}, {0, -1, 0}});
     ASSERT_EQ(down.size(), 2u);
     EXPECT_NEAR(down[0].distance, 2, 1e-12);
     EXPECT_NEAR(down[1].distance, 3, 1e-12);
@@ -224,9 +200,9 @@ TEST(Sor, SideCapsAndNormals) {
 TEST(Sor, OpenHasNoCapsAndMisses) {
     Sor sor = widening();
     sor.open = true;
-    EXPECT_TRUE(hitsOf(sor, Ray{{0.5, 3, 0}, {0, -1, 0}}).empty());
-    EXPECT_TRUE(hitsOf(sor, Ray{{-5, 1.5, 0}, {1, 0, 0}}).empty());
-    EXPECT_TRUE(hitsOf(sor, Ray{{-5, 0.5, 2}, {1, 0, 0}}).empty());
+    EXPECT_TRUE(sortedHits(sor, Ray{{0.5, 3, 0}, {0, -1, 0}}).empty());
+    EXPECT_TRUE(sortedHits(sor, Ray{{-5, 1.5, 0}, {1, 0, 0}}).empty());
+    EXPECT_TRUE(sortedHits(sor, Ray{{-5, 0.5, 2}, {1, 0, 0}}).empty());
 }
 
 TEST(Sor, Inside) {

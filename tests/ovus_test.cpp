@@ -4,6 +4,7 @@
 
 #include "geometry/ovus_hits.h"
 #include "scene/scene.h"
+#include "tests/shape_test_support.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -16,20 +17,6 @@ namespace {
 
 const Ovus kEgg{1.0, 0.5};
 
-std::vector<LocalHit> hitsOf(const Ovus& ovus, const Ray& ray) {
-    std::vector<LocalHit> hits;
-    ovusHits(ovus, ray, 1e-9, INFINITY, hits);
-    std::sort(hits.begin(), hits.end(), [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
-    return hits;
-}
-
-void expectDirection(const glm::dvec3& actual, const glm::dvec3& expected) {
-    const glm::dvec3 a = glm::normalize(actual), e = glm::normalize(expected);
-    EXPECT_NEAR(a.x, e.x, 1e-6);
-    EXPECT_NEAR(a.y, e.y, 1e-6);
-    EXPECT_NEAR(a.z, e.z, 1e-6);
-}
-
 TEST(Ovus, LayoutTouchesBothSpheres) {
     const OvusLayout layout = ovusLayout(kEgg);
     EXPECT_DOUBLE_EQ(layout.tubeRadius, 2.0);
@@ -40,14 +27,14 @@ TEST(Ovus, LayoutTouchesBothSpheres) {
 }
 
 TEST(Ovus, AlongTheAxisTheSpheresShow) {
-    const auto hits = hitsOf(kEgg, Ray{{0, 5, 0}, {0, -1, 0}});
+    const auto hits = sortedHits(kEgg, Ray{{0, 5, 0}, {0, -1, 0}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 3.5, 1e-9);
-    expectDirection(hits[0].normal, {0, 1, 0});
+    expectDirection(hits[0].normal, {0, 1, 0}, 1e-6);
     EXPECT_NEAR(hits[1].distance, 6.0, 1e-9);
-    expectDirection(hits[1].normal, {0, -1, 0});
+    expectDirection(hits[1].normal, {0, -1, 0}, 1e-6);
     // Distances are in units of the direction.
-    const auto scaled = hitsOf(kEgg, Ray{{0, 5, 0}, {0, -2, 0}});
+    const auto scaled = sortedHits(kEgg, Ray{{0, 5, 0}, {0, -2, 0}});
     ASSERT_EQ(scaled.size(), 2u);
     EXPECT_NEAR(scaled[0].distance, 1.75, 1e-9);
     EXPECT_NEAR(scaled[1].distance, 3.0, 1e-9);
@@ -56,15 +43,15 @@ TEST(Ovus, AlongTheAxisTheSpheresShow) {
 TEST(Ovus, BetweenTheSeamsTheTubeShows) {
     // At y = 0.5 the tube is |x| = sqrt(4 - 0.625^2) - 0.992157 = 0.907678 from the axis.
     const double half = std::sqrt(4 - 0.625 * 0.625) - std::sqrt(0.984375);
-    const auto hits = hitsOf(kEgg, Ray{{-5, 0.5, 0}, {1, 0, 0}});
+    const auto hits = sortedHits(kEgg, Ray{{-5, 0.5, 0}, {1, 0, 0}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 5 - half, 1e-7);
     EXPECT_NEAR(hits[1].distance, 5 + half, 1e-7);
     // The normal points from the circle's centre on the far side of the axis.
-    expectDirection(hits[0].normal, {-(half + std::sqrt(0.984375)), 0.625, 0});
-    expectDirection(hits[1].normal, {half + std::sqrt(0.984375), 0.625, 0});
-    EXPECT_TRUE(hitsOf(kEgg, Ray{{-5, 3, 0}, {1, 0, 0}}).empty());
-    EXPECT_TRUE(hitsOf(kEgg, Ray{{-5, 0.5, 0}, {-1, 0, 0}}).empty());
+    expectDirection(hits[0].normal, {-(half + std::sqrt(0.984375)), 0.625, 0}, 1e-6);
+    expectDirection(hits[1].normal, {half + std::sqrt(0.984375), 0.625, 0}, 1e-6);
+    EXPECT_TRUE(sortedHits(kEgg, Ray{{-5, 3, 0}, {1, 0, 0}}).empty());
+    EXPECT_TRUE(sortedHits(kEgg, Ray{{-5, 0.5, 0}, {-1, 0, 0}}).empty());
 }
 
 TEST(Ovus, InsideIsEitherSphereOrTheLemon) {

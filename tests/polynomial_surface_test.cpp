@@ -8,6 +8,7 @@
 #include "geometry/polynomial_surface.h"
 #include "lexer/source.h"
 #include "parser/parser.h"
+#include "tests/shape_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -59,15 +60,6 @@ SceneObject object(Shape shape) {
     return o;
 }
 
-std::vector<double> distances(const SceneObject& o, const Ray& ray) {
-    std::vector<SurfaceHit> hits;
-    allHits(o, ray, 1e-9, INFINITY, hits);
-    std::vector<double> result;
-    for (const auto& hit : hits) result.push_back(hit.distance);
-    std::sort(result.begin(), result.end());
-    return result;
-}
-
 std::vector<double> sorted(const PolynomialRoots& roots, int count) {
     std::vector<double> r(roots.begin(), roots.begin() + count);
     std::sort(r.begin(), r.end());
@@ -77,13 +69,6 @@ std::vector<double> sorted(const PolynomialRoots& roots, int count) {
 void expectRoots(const std::vector<double>& actual, const std::vector<double>& expected, double tolerance = 1e-9) {
     ASSERT_EQ(actual.size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(actual[i], expected[i], tolerance) << i;
-}
-
-void expectDirection(const glm::dvec3& actual, const glm::dvec3& expected) {
-    const glm::dvec3 a = glm::normalize(actual), e = glm::normalize(expected);
-    EXPECT_NEAR(a.x, e.x, 1e-9);
-    EXPECT_NEAR(a.y, e.y, 1e-9);
-    EXPECT_NEAR(a.z, e.z, 1e-9);
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -170,13 +155,13 @@ TEST(PolynomialSurface, QuarticTorusMatchesTheTorus) {
     const SceneObject torus = object(Torus{2, 0.5, false});
     for (const Ray& ray : {Ray{{-5, 0, 0}, {1, 0, 0}}, Ray{{0, 0, -5}, {0, 0, 1}}, Ray{{-5, 0.3, 0.2}, {1, 0, 0}},
                            Ray{{-4, 1, 0.3}, glm::normalize(glm::dvec3(1, -0.5, 0.1))}, Ray{{0, 0, -5}, {0, 0, 2}}}) {
-        const std::vector<double> expected = distances(torus, ray);
+        const std::vector<double> expected = hitDistances(torus, ray);
         ASSERT_FALSE(expected.empty());
-        expectRoots(distances(quartic, ray), expected, 1e-7);
-        expectRoots(distances(sturm, ray), expected, 1e-7);
+        expectRoots(hitDistances(quartic, ray), expected, 1e-7);
+        expectRoots(hitDistances(sturm, ray), expected, 1e-7);
     }
-    EXPECT_TRUE(distances(quartic, Ray{{0, 5, 0}, {0, -1, 0}}).empty());  // down the hole
-    EXPECT_TRUE(distances(quartic, Ray{{-5, 1, 0}, {1, 0, 0}}).empty());  // over the top
+    EXPECT_TRUE(hitDistances(quartic, Ray{{0, 5, 0}, {0, -1, 0}}).empty());  // down the hole
+    EXPECT_TRUE(hitDistances(quartic, Ray{{-5, 1, 0}, {1, 0, 0}}).empty());  // over the top
 }
 
 TEST(PolynomialSurface, QuarticTorusNormalsAndInside) {
@@ -198,21 +183,21 @@ TEST(PolynomialSurface, QuarticTorusNormalsAndInside) {
 
 TEST(PolynomialSurface, SphereAsPolyOfOrderTwo) {
     const SceneObject sphere = object(unitSphere());
-    expectRoots(distances(sphere, Ray{{0, 0, -5}, {0, 0, 1}}), {4, 6});
+    expectRoots(hitDistances(sphere, Ray{{0, 0, -5}, {0, 0, 1}}), {4, 6});
     // A direction of length 2 halves the distances.
-    expectRoots(distances(sphere, Ray{{0, 0, -5}, {0, 0, 2}}), {2, 3});
+    expectRoots(hitDistances(sphere, Ray{{0, 0, -5}, {0, 0, 2}}), {2, 3});
     const auto hit = nearestHit(sphere, Ray{{0.6, 0, -5}, {0, 0, 1}}, 1e-9, INFINITY);
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->distance, 4.2, 1e-12);  // z = -0.8
     expectDirection(hit->normal, {0.6, 0, -0.8});
-    EXPECT_TRUE(distances(sphere, Ray{{0, 1.5, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(hitDistances(sphere, Ray{{0, 1.5, -5}, {0, 0, 1}}).empty());
     EXPECT_TRUE(inside(sphere, {0, 0, 0}));
     EXPECT_FALSE(inside(sphere, {2, 0, 0}));
 }
 
 TEST(PolynomialSurface, RootsWithinTheDepthToleranceAreTheSurfaceTheRayLeaves) {
     // From (0, 0, -1) on the sphere: the root at 0 is dropped, the far side at 2 stays.
-    expectRoots(distances(object(unitSphere()), Ray{{0, 0, -1}, {0, 0, 1}}), {2});
+    expectRoots(hitDistances(object(unitSphere()), Ray{{0, 0, -1}, {0, 0, 1}}), {2});
 }
 
 TEST(PolynomialSurface, InsideCountsTheSurfaceAndATolerance) {
@@ -230,10 +215,10 @@ TEST(PolynomialSurface, Cubic) {
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->distance, 7, 1e-9);
     expectDirection(hit->normal, {-12, 1, 0});  // the gradient (-3 x^2, 1, 0)
-    expectRoots(distances(cubic, Ray{{-5, 8, 0}, {1, 0, 0}}), {7});
+    expectRoots(hitDistances(cubic, Ray{{-5, 8, 0}, {1, 0, 0}}), {7});
     // A slanted ray: (t, -1 + t, 0) meets y = x^3 where t^3 - t + 1 = 0, t = -1.3247... behind it:
     // nothing ahead.
-    EXPECT_TRUE(distances(cubic, Ray{{0, -1, 0}, glm::normalize(glm::dvec3(1, 1, 0))}).empty());
+    EXPECT_TRUE(hitDistances(cubic, Ray{{0, -1, 0}, glm::normalize(glm::dvec3(1, 1, 0))}).empty());
     EXPECT_TRUE(inside(cubic, {0, -1, 0}));
     EXPECT_FALSE(inside(cubic, {0, 1, 0}));
 }
@@ -241,7 +226,7 @@ TEST(PolynomialSurface, Cubic) {
 TEST(PolynomialSurface, RayWhosePolynomialIsLinearMissesAsInPovRay) {
     // Along y the cubic y - x^3 is linear in t (its t^3 and t^2 terms vanish exactly): POV-Ray solves
     // only degrees above one there, so the ray passes through the surface without a hit.
-    EXPECT_TRUE(distances(object(cubicCurve()), Ray{{2, -10, 0}, {0, 1, 0}}).empty());
+    EXPECT_TRUE(hitDistances(object(cubicCurve()), Ray{{2, -10, 0}, {0, 1, 0}}).empty());
 }
 
 TEST(PolynomialSurface, SexticBySturm) {
@@ -250,7 +235,7 @@ TEST(PolynomialSurface, SexticBySturm) {
                                           {{2, 2, 2}, 6}, {{2, 0, 4}, 3}, {{0, 6, 0}, 1}, {{0, 4, 2}, 3},
                                           {{0, 2, 4}, 3}, {{0, 0, 6}, 1}, {{0, 0, 0}, -1}});
     const SceneObject sextic = object(p);
-    expectRoots(distances(sextic, Ray{{0, 0, -5}, {0, 0, 1}}), {4, 6}, 1e-9);
+    expectRoots(hitDistances(sextic, Ray{{0, 0, -5}, {0, 0, 1}}), {4, 6}, 1e-9);
     const auto hit = nearestHit(sextic, Ray{{0.6, 0, -5}, {0, 0, 1}}, 1e-9, INFINITY);
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->distance, 4.2, 1e-9);

@@ -3,6 +3,7 @@
 
 #include "geometry/prism.h"
 #include "geometry/spline_segment.h"
+#include "tests/shape_test_support.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -13,20 +14,6 @@
 
 namespace povtrace {
 namespace {
-
-std::vector<LocalHit> hitsOf(const Prism& prism, const Ray& ray) {
-    std::vector<LocalHit> hits;
-    prismHits(prism, ray, 1e-9, INFINITY, hits);
-    std::sort(hits.begin(), hits.end(), [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
-    return hits;
-}
-
-void expectDirection(const glm::dvec3& actual, const glm::dvec3& expected) {
-    const glm::dvec3 a = glm::normalize(actual), e = glm::normalize(expected);
-    EXPECT_NEAR(a.x, e.x, 1e-9);
-    EXPECT_NEAR(a.y, e.y, 1e-9);
-    EXPECT_NEAR(a.z, e.z, 1e-9);
-}
 
 // The square from -1 to 1, counter-clockwise seen from below, closed, from height h1 to h2.
 Prism square(double h1, double h2, bool conic = false) {
@@ -39,14 +26,14 @@ Prism square(double h1, double h2, bool conic = false) {
 }
 
 TEST(Prism, LinearSidesAndCaps) {
-    const auto side = hitsOf(square(0, 1), Ray{{0, 0.5, -5}, {0, 0, 1}});
+    const auto side = sortedHits(square(0, 1), Ray{{0, 0.5, -5}, {0, 0, 1}});
     ASSERT_EQ(side.size(), 2u);
     EXPECT_NEAR(side[0].distance, 4, 1e-12);
     EXPECT_NEAR(side[1].distance, 6, 1e-12);
     expectDirection(side[0].normal, {0, 0, -1});
     expectDirection(side[1].normal, {0, 0, 1});
     // Both caps, each with POV-Ray's normal: straight up.
-    const auto caps = hitsOf(square(0, 1), Ray{{0.2, 5, 0.3}, {0, -1, 0}});
+    const auto caps = sortedHits(square(0, 1), Ray{{0.2, 5, 0.3}, {0, -1, 0}});
     ASSERT_EQ(caps.size(), 2u);
     EXPECT_NEAR(caps[0].distance, 4, 1e-12);
     EXPECT_NEAR(caps[1].distance, 5, 1e-12);
@@ -55,16 +42,16 @@ TEST(Prism, LinearSidesAndCaps) {
 }
 
 TEST(Prism, LinearMissesAndOpen) {
-    EXPECT_TRUE(hitsOf(square(0, 1), Ray{{0, 1.5, -5}, {0, 0, 1}}).empty());
-    EXPECT_TRUE(hitsOf(square(0, 1), Ray{{1.5, 0.5, -5}, {0, 0, 1}}).empty());
-    EXPECT_TRUE(hitsOf(square(0, 1), Ray{{1.5, 5, 0}, {0, -1, 0}}).empty());
+    EXPECT_TRUE(sortedHits(square(0, 1), Ray{{0, 1.5, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(sortedHits(square(0, 1), Ray{{1.5, 0.5, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(sortedHits(square(0, 1), Ray{{1.5, 5, 0}, {0, -1, 0}}).empty());
     Prism open = square(0, 1);
     open.open = true;
-    EXPECT_TRUE(hitsOf(open, Ray{{0.2, 5, 0.3}, {0, -1, 0}}).empty());
-    EXPECT_EQ(hitsOf(open, Ray{{0, 0.5, -5}, {0, 0, 1}}).size(), 2u);
+    EXPECT_TRUE(sortedHits(open, Ray{{0.2, 5, 0.3}, {0, -1, 0}}).empty());
+    EXPECT_EQ(sortedHits(open, Ray{{0, 0.5, -5}, {0, 0, 1}}).size(), 2u);
     Prism unclosed = square(0, 1);
     unclosed.unclosed = true;
-    EXPECT_TRUE(hitsOf(unclosed, Ray{{0, 0.5, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(sortedHits(unclosed, Ray{{0, 0.5, -5}, {0, 0, 1}}).empty());
 }
 
 TEST(Prism, LinearInside) {
@@ -84,7 +71,7 @@ TEST(Prism, TwoLoopsMakeAHole) {
     EXPECT_EQ(pieces, 8);  // the step from one loop to the next is no piece
     EXPECT_FALSE(prismInside(frame, {0, 0.5, 0}));
     EXPECT_TRUE(prismInside(frame, {0.75, 0.5, 0}));
-    const auto hits = hitsOf(frame, Ray{{0, 0.5, -5}, {0, 0, 1}});
+    const auto hits = sortedHits(frame, Ray{{0, 0.5, -5}, {0, 0, 1}});
     ASSERT_EQ(hits.size(), 4u);
     EXPECT_NEAR(hits[1].distance, 4.5, 1e-12);
     // POV-Ray's normal follows the loop: the hole, run the same way round as the outside, faces
@@ -95,17 +82,17 @@ TEST(Prism, TwoLoopsMakeAHole) {
 TEST(Prism, ConicSweep) {
     // Heights 0.5 to 1: at height y the square is y across each half.
     const Prism frustum = square(0.5, 1, true);
-    const auto side = hitsOf(frustum, Ray{{0, 0.8, -5}, {0, 0, 1}});
+    const auto side = sortedHits(frustum, Ray{{0, 0.8, -5}, {0, 0, 1}});
     ASSERT_EQ(side.size(), 2u);
     EXPECT_NEAR(side[0].distance, 4.2, 1e-12);
     EXPECT_NEAR(side[1].distance, 5.8, 1e-12);
     expectDirection(side[0].normal, {0, -1, -1});  // the face z = -y leans out and down
-    const auto caps = hitsOf(frustum, Ray{{0.3, 5, 0.2}, {0, -1, 0}});
+    const auto caps = sortedHits(frustum, Ray{{0.3, 5, 0.2}, {0, -1, 0}});
     ASSERT_EQ(caps.size(), 2u);
     EXPECT_NEAR(caps[0].distance, 4, 1e-12);
     EXPECT_NEAR(caps[1].distance, 4.5, 1e-12);
     // A vertical ray outside the base but inside the top meets the top only.
-    const auto top = hitsOf(frustum, Ray{{0.8, 5, 0}, {0, -1, 0}});
+    const auto top = sortedHits(frustum, Ray{{0.8, 5, 0}, {0, -1, 0}});
     ASSERT_EQ(top.size(), 1u);
     EXPECT_NEAR(top[0].distance, 4, 1e-12);
     EXPECT_TRUE(prismInside(frustum, {0.3, 0.8, 0.2}));
@@ -129,7 +116,7 @@ TEST(Prism, CubicOutlineThroughItsPoints) {
     }
     EXPECT_EQ(pieces, 4);
     // Along x through the middle the outline passes through <-1, 0> and <1, 0>.
-    const auto hits = hitsOf(diamond, Ray{{-5, 0.5, 0}, {1, 0, 0}});
+    const auto hits = sortedHits(diamond, Ray{{-5, 0.5, 0}, {1, 0, 0}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 4, 1e-9);
     EXPECT_NEAR(hits[1].distance, 6, 1e-9);

@@ -4,6 +4,7 @@
 
 #include "geometry/sphere_sweep_hits.h"
 #include "scene/scene.h"
+#include "tests/shape_test_support.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -23,54 +24,40 @@ SphereSweep sweepOf(SweepKind kind, std::vector<SphereSweep::Sphere> spheres) {
 
 const SphereSweep kCapsule = sweepOf(SweepKind::Linear, {{{0, 0, 0}, 1}, {{4, 0, 0}, 1}});
 
-std::vector<LocalHit> hitsOf(const SphereSweep& sweep, const Ray& ray) {
-    std::vector<LocalHit> hits;
-    sphereSweepHits(sweep, ray, 1e-9, INFINITY, hits);
-    std::sort(hits.begin(), hits.end(), [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
-    return hits;
-}
-
-void expectDirection(const glm::dvec3& actual, const glm::dvec3& expected) {
-    const glm::dvec3 a = glm::normalize(actual), e = glm::normalize(expected);
-    EXPECT_NEAR(a.x, e.x, 1e-6);
-    EXPECT_NEAR(a.y, e.y, 1e-6);
-    EXPECT_NEAR(a.z, e.z, 1e-6);
-}
-
 TEST(SphereSweep, LinearCapsuleSideAndEnds) {
     // Across the middle: the cylinder of radius 1.
-    auto hits = hitsOf(kCapsule, Ray{{2, 5, 0}, {0, -1, 0}});
+    auto hits = sortedHits(kCapsule, Ray{{2, 5, 0}, {0, -1, 0}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 4.0, 1e-9);
     EXPECT_NEAR(hits[1].distance, 6.0, 1e-9);
-    expectDirection(hits[0].normal, {0, 1, 0});
-    expectDirection(hits[1].normal, {0, -1, 0});
+    expectDirection(hits[0].normal, {0, 1, 0}, 1e-6);
+    expectDirection(hits[1].normal, {0, -1, 0}, 1e-6);
     // Along the axis: only the outer ends of the two spheres, the closing discs and the inner halves
     // merged away.
-    hits = hitsOf(kCapsule, Ray{{-5, 0, 0}, {1, 0, 0}});
+    hits = sortedHits(kCapsule, Ray{{-5, 0, 0}, {1, 0, 0}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 4.0, 1e-9);
     EXPECT_NEAR(hits[1].distance, 10.0, 1e-9);
-    expectDirection(hits[0].normal, {-1, 0, 0});
-    expectDirection(hits[1].normal, {1, 0, 0});
+    expectDirection(hits[0].normal, {-1, 0, 0}, 1e-6);
+    expectDirection(hits[1].normal, {1, 0, 0}, 1e-6);
     // Over an end cap at x = -0.6: the sphere, 0.8 high.
-    hits = hitsOf(kCapsule, Ray{{-0.6, 5, 0}, {0, -1, 0}});
+    hits = sortedHits(kCapsule, Ray{{-0.6, 5, 0}, {0, -1, 0}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 4.2, 1e-9);
-    EXPECT_TRUE(hitsOf(kCapsule, Ray{{2, 5, 1.1}, {0, -1, 0}}).empty());
+    EXPECT_TRUE(sortedHits(kCapsule, Ray{{2, 5, 1.1}, {0, -1, 0}}).empty());
     // Units of the direction.
-    EXPECT_NEAR(hitsOf(kCapsule, Ray{{2, 5, 0}, {0, -2, 0}})[0].distance, 2.0, 1e-9);
+    EXPECT_NEAR(sortedHits(kCapsule, Ray{{2, 5, 0}, {0, -2, 0}})[0].distance, 2.0, 1e-9);
 }
 
 TEST(SphereSweep, GrowingRadiiMakeATangentCone) {
     // Radii 1 to 2 over a length of 4: the envelope's half angle a has sin a = 1/4, and at the middle
     // (x = 2, sphere radius 1.5) it stands 1.5 / cos a above the axis.
     const SphereSweep cone = sweepOf(SweepKind::Linear, {{{0, 0, 0}, 1}, {{4, 0, 0}, 2}});
-    const auto hits = hitsOf(cone, Ray{{2, 5, 0}, {0, -1, 0}});
+    const auto hits = sortedHits(cone, Ray{{2, 5, 0}, {0, -1, 0}});
     ASSERT_EQ(hits.size(), 2u);
     const double cosA = std::sqrt(1 - 1.0 / 16);
     EXPECT_NEAR(hits[0].distance, 5 - 1.5 / cosA, 1e-9);
-    expectDirection(hits[0].normal, {-0.25, cosA, 0});
+    expectDirection(hits[0].normal, {-0.25, cosA, 0}, 1e-6);
 }
 
 TEST(SphereSweep, BentLinearSweepMergesTheJoint) {
@@ -78,7 +65,7 @@ TEST(SphereSweep, BentLinearSweepMergesTheJoint) {
     // Up at x = 0.6, past the joint's outer corner: in at the joint sphere's bottom (y = -0.8), then
     // inside the upright all the way to its end sphere's top (y = 3.8); the parts' inner crossings
     // are merged away.
-    const auto hits = hitsOf(bent, Ray{{0.6, -5, 0}, {0, 1, 0}});
+    const auto hits = sortedHits(bent, Ray{{0.6, -5, 0}, {0, 1, 0}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 4.2, 1e-9);
     EXPECT_NEAR(hits[1].distance, 8.8, 1e-9);  // the top of the upright's end sphere, at y = 3.8
@@ -97,11 +84,11 @@ TEST(SphereSweep, SplineSegmentsFollowTheirBases) {
     EXPECT_NEAR(bspline[0].center[0].x, 1.0, 1e-12);
     EXPECT_NEAR(bspline[0].radius[0], 1.0, 1e-12);
     // Equal spheres along a line: a cylinder of radius 1 between x = 1 and 2.
-    const auto hits = hitsOf(sweepOf(SweepKind::BSpline, spheres), Ray{{1.5, 5, 0}, {0, -1, 0}});
+    const auto hits = sortedHits(sweepOf(SweepKind::BSpline, spheres), Ray{{1.5, 5, 0}, {0, -1, 0}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 4.0, 1e-6);
     EXPECT_NEAR(hits[1].distance, 6.0, 1e-6);
-    expectDirection(hits[0].normal, {0, 1, 0});
+    expectDirection(hits[0].normal, {0, 1, 0}, 1e-6);
 }
 
 TEST(SphereSweep, InsideIsOnSomeSphereOfTheSweep) {

@@ -2,6 +2,7 @@
 // the unit sphere, <2, 2> the octahedron |x| + |y| + |z| = 1, <0.5, 1> a rounded box in x and y).
 
 #include "geometry/superellipsoid_hits.h"
+#include "tests/shape_test_support.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -11,44 +12,30 @@
 namespace povtrace {
 namespace {
 
-std::vector<LocalHit> hitsOf(const Superellipsoid& s, const Ray& ray) {
-    std::vector<LocalHit> hits;
-    superellipsoidHits(s, ray, 1e-9, INFINITY, hits);
-    std::sort(hits.begin(), hits.end(), [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
-    return hits;
-}
-
-void expectDirection(const glm::dvec3& actual, const glm::dvec3& expected) {
-    const glm::dvec3 a = glm::normalize(actual), e = glm::normalize(expected);
-    EXPECT_NEAR(a.x, e.x, 1e-6);
-    EXPECT_NEAR(a.y, e.y, 1e-6);
-    EXPECT_NEAR(a.z, e.z, 1e-6);
-}
-
 const Superellipsoid kSphere{1, 1};
 const Superellipsoid kOctahedron{2, 2};
 
 TEST(Superellipsoid, UnitSphereIsHitOnBothSides) {
-    const auto hits = hitsOf(kSphere, Ray{{0.6, 0, -5}, {0, 0, 1}});
+    const auto hits = sortedHits(kSphere, Ray{{0.6, 0, -5}, {0, 0, 1}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 4.2, 1e-8);
     EXPECT_NEAR(hits[1].distance, 5.8, 1e-8);
-    expectDirection(hits[0].normal, {0.6, 0, -0.8});
-    expectDirection(hits[1].normal, {0.6, 0, 0.8});
+    expectDirection(hits[0].normal, {0.6, 0, -0.8}, 1e-6);
+    expectDirection(hits[1].normal, {0.6, 0, 0.8}, 1e-6);
 }
 
 TEST(Superellipsoid, OctahedronFacesAndNormals) {
-    const auto hits = hitsOf(kOctahedron, Ray{{0.25, 0.25, -5}, {0, 0, 1}});
+    const auto hits = sortedHits(kOctahedron, Ray{{0.25, 0.25, -5}, {0, 0, 1}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 4.5, 1e-8);
     EXPECT_NEAR(hits[1].distance, 5.5, 1e-8);
-    expectDirection(hits[0].normal, {1, 1, -1});
-    expectDirection(hits[1].normal, {1, 1, 1});
+    expectDirection(hits[0].normal, {1, 1, -1}, 1e-6);
+    expectDirection(hits[1].normal, {1, 1, 1}, 1e-6);
 }
 
 TEST(Superellipsoid, DistancesAreInTheRaysOwnUnits) {
     // A direction of length 2 (a scaled object) halves the distances.
-    const auto hits = hitsOf(kSphere, Ray{{0, 0, -5}, {0, 0, 2}});
+    const auto hits = sortedHits(kSphere, Ray{{0, 0, -5}, {0, 0, 2}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].distance, 2.0, 1e-8);
     EXPECT_NEAR(hits[1].distance, 3.0, 1e-8);
@@ -57,31 +44,31 @@ TEST(Superellipsoid, DistancesAreInTheRaysOwnUnits) {
 TEST(Superellipsoid, RoundedBoxReachesFurtherThanTheSphere) {
     // <0.5, 1>: (x^4 + y^4)^(1/2) + z^2 = 1; along the diagonal x = y at z = 0, x^4 = 1/2.
     const Superellipsoid box{0.5, 1};
-    const auto hits = hitsOf(box, Ray{{-3, -3, 0}, {1, 1, 0}});
+    const auto hits = sortedHits(box, Ray{{-3, -3, 0}, {1, 1, 0}});
     ASSERT_EQ(hits.size(), 2u);
     const double x = std::pow(0.5, 0.25);
     EXPECT_NEAR(hits[0].distance, 3 - x, 1e-8);
     EXPECT_NEAR(hits[1].distance, 3 + x, 1e-8);
-    expectDirection(hits[0].normal, {-1, -1, 0});
+    expectDirection(hits[0].normal, {-1, -1, 0}, 1e-6);
 }
 
 TEST(Superellipsoid, MissesBesideAndBehind) {
-    EXPECT_TRUE(hitsOf(kSphere, Ray{{1.5, 0, -5}, {0, 0, 1}}).empty());
-    EXPECT_TRUE(hitsOf(kOctahedron, Ray{{0.6, 0.6, -5}, {0, 0, 1}}).empty());
-    EXPECT_TRUE(hitsOf(kSphere, Ray{{0, 0, 5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(sortedHits(kSphere, Ray{{1.5, 0, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(sortedHits(kOctahedron, Ray{{0.6, 0.6, -5}, {0, 0, 1}}).empty());
+    EXPECT_TRUE(sortedHits(kSphere, Ray{{0, 0, 5}, {0, 0, 1}}).empty());
 }
 
 TEST(Superellipsoid, RayFromInsideMeetsTheFarSideOnly) {
-    const auto hits = hitsOf(kSphere, Ray{{0, 0, 0}, {1, 0, 0}});
+    const auto hits = sortedHits(kSphere, Ray{{0, 0, 0}, {1, 0, 0}});
     ASSERT_EQ(hits.size(), 1u);
     EXPECT_NEAR(hits[0].distance, 1.0, 1e-8);
-    expectDirection(hits[0].normal, {1, 0, 0});
+    expectDirection(hits[0].normal, {1, 0, 0}, 1e-6);
 }
 
 TEST(Superellipsoid, NormalAtThePoles) {
-    expectDirection(superellipsoidNormal(kSphere, {0, 0, 1}), {0, 0, 1});
-    expectDirection(superellipsoidNormal(kSphere, {0, -1, 0}), {0, -1, 0});
-    expectDirection(superellipsoidNormal(kSphere, {-1, 0, 0}), {-1, 0, 0});
+    expectDirection(superellipsoidNormal(kSphere, {0, 0, 1}), {0, 0, 1}, 1e-6);
+    expectDirection(superellipsoidNormal(kSphere, {0, -1, 0}), {0, -1, 0}, 1e-6);
+    expectDirection(superellipsoidNormal(kSphere, {-1, 0, 0}), {-1, 0, 0}, 1e-6);
 }
 
 TEST(Superellipsoid, InsideTest) {

@@ -6,6 +6,7 @@
 
 #include "geometry/bounds.h"
 #include "geometry/intersect.h"
+#include "tests/shape_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -30,13 +31,6 @@ Text timesRoman(const std::u32string& string, double thickness, glm::dvec3 offse
     text.offset = offset;
     text.layout = layoutText(text);
     return text;
-}
-
-std::vector<LocalHit> sortedHits(const Text& text, const Ray& ray) {
-    std::vector<LocalHit> hits;
-    textHits(text, ray, 1e-9, INFINITY, hits);
-    std::sort(hits.begin(), hits.end(), [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
-    return hits;
 }
 
 glm::dvec3 unit(const glm::dvec3& v) { return v / std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
