@@ -22,7 +22,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
 namespace povtrace {
 
@@ -377,24 +376,16 @@ std::shared_ptr<const KdTree> buildTriangleTree(const MeshData& mesh) {
     return std::make_shared<const KdTree>(boxes);
 }
 
-namespace {
-
-// What the geometry module does not intersect yet (and CSG, which intersect.h handles); every other
-// primitive has a surface.
-template <typename S>
-constexpr bool kNoSurfaceYet = std::is_same_v<S, Csg>;
-
-}  // namespace
-
 bool hasSurface(const Shape& shape) {
     if (const auto* isosurface = std::get_if<Isosurface>(&shape)) return isosurfaceDrawable(*isosurface);
     if (const auto* parametric = std::get_if<Parametric>(&shape)) return parametricDrawable(*parametric);
-    return std::visit([](const auto& s) { return !kNoSurfaceYet<std::decay_t<decltype(s)>>; }, shape);
+    // Every other primitive has one; CSG is intersect.h's business.
+    return !std::holds_alternative<Csg>(shape);
 }
 
 namespace {
 
-// One overload per shape with a surface; the others give no hits yet. std::visit makes this one
+// One overload per primitive (CSG, which has none, gives no hits here). std::visit makes this one
 // indexed jump rather than a chain of type tests.
 struct HitsOf {
     const Ray& ray;

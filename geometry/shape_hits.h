@@ -21,7 +21,8 @@ struct LocalHit {
 // The kd-tree over a mesh's triangles, for MeshData::triangleTree (null for a few triangles).
 std::shared_ptr<const KdTree> buildTriangleTree(const MeshData& mesh);
 
-// Whether the geometry module knows this primitive's surface (the others give no hits yet).
+// Whether the shape has a surface of its own to hit: every primitive except an isosurface or
+// parametric whose function cannot be evaluated yet; not CSG, which intersect.h handles.
 bool hasSurface(const Shape& shape);
 
 // Every hit with distance in (minDistance, maxDistance), in no particular order. Not for Csg.
