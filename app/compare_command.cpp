@@ -5,6 +5,7 @@
 #include "app/render_job.h"
 #include "image/compare.h"
 #include "image/image_io.h"
+#include "render/renderer.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -100,6 +101,7 @@ int compareFiles(const std::vector<std::string>& files, const CompareFlags& flag
 }
 
 int runCompare(const std::vector<std::string>& arguments) {
+    startThreadLibrary();
     const ImageModulePreload imageModuleLoading;  // while POV-Ray and povtrace render
     CompareFlags flags;
     std::vector<std::string> switches;

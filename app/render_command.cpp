@@ -4,6 +4,7 @@
 #include "app/render_statistics.h"
 #include "image/image_io.h"
 #include "lexer/diagnostic.h"
+#include "render/renderer.h"
 
 #include <iomanip>
 #include <iostream>
@@ -52,6 +53,7 @@ int runRender(const std::vector<std::string>& arguments) {
     }
     // OpenImageIO loads while the scene is read and traced when the picture is to be written. Without
     // an output file (-F) it loads only if the scene reads an image, which saves 0.35 s a run.
+    startThreadLibrary();
     std::optional<ImageModulePreload> imageModuleLoading;
     if (options->outputToFile) imageModuleLoading.emplace();
     // Each frame of an animation is parsed afresh, as POV-Ray does; the first failure ends the run.

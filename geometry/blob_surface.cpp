@@ -1,6 +1,7 @@
 #include "geometry/blob_surface.h"
 
 #include "geometry/bounds.h"
+#include "geometry/per_thread.h"
 #include "geometry/polynomial_solver.h"
 #include "geometry/shape_hits.h"
 
@@ -305,7 +306,7 @@ void blobHits(const Blob& blob, const Ray& ray, double lo, double hi, std::vecto
     if (length == 0) return;
     glm::dvec3 p = ray.origin, d = ray.direction / length;
 
-    thread_local std::vector<Influence> influences;
+    std::vector<Influence>& influences = perThread<std::vector<Influence>>();
     influences.clear();
     for (int i = 0; i < int(field.elements.size()); ++i) {
         double t0, t1;
@@ -326,7 +327,8 @@ void blobHits(const Blob& blob, const Ray& ray, double lo, double hi, std::vecto
         span = 1;
     }
 
-    thread_local std::vector<std::array<double, 5>> elementTerms;
+    struct ElementTerms {};
+    auto& elementTerms = perThread<std::vector<std::array<double, 5>>, ElementTerms>();
     elementTerms.resize(field.elements.size());
     std::array<double, 5> sum{0, 0, 0, 0, -field.threshold};
     int active = 0;

@@ -1,4 +1,5 @@
 #include "geometry/intersect.h"
+#include "geometry/per_thread.h"
 
 #include "geometry/shape_hits.h"
 
@@ -25,10 +26,7 @@ public:
 
 private:
     // A deque: a deeper level adding its list leaves the shallower levels' lists where they are.
-    static std::deque<std::vector<Hit>>& pool() {
-        thread_local std::deque<std::vector<Hit>> lists;
-        return lists;
-    }
+    static std::deque<std::vector<Hit>>& pool() { return perThread<std::deque<std::vector<Hit>>>(); }
     static std::size_t& depth() {
         thread_local std::size_t d = 0;
         return d;

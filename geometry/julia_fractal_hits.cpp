@@ -1,4 +1,5 @@
 #include "geometry/julia_fractal_hits.h"
+#include "geometry/per_thread.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
@@ -20,7 +21,8 @@ using Quad = glm::dvec4;  // x, y, z, w (POV-Ray's t)
 // The orbit of the last point iterated on this thread. As in POV-Ray it is shared by every fractal
 // and keeps what earlier orbits left beyond the current one's escape, which the normals may read.
 std::vector<Quad>& orbit(int iterations) {
-    thread_local std::vector<Quad> stack;
+    struct Orbit {};
+    std::vector<Quad>& stack = perThread<std::vector<Quad>, Orbit>();
     if (int(stack.size()) < iterations + 1) stack.resize(iterations + 1, Quad(0.0));
     return stack;
 }

@@ -1,6 +1,6 @@
 #include "geometry/statistics.h"
 
-#include <algorithm>
+#include "geometry/per_thread.h"
 #include <mutex>
 #include <vector>
 
@@ -8,11 +8,10 @@ namespace povtrace {
 
 namespace {
 
-// Every thread's counters, and what threads that have ended counted.
+// Every thread's counters.
 struct Registry {
     std::mutex mutex;
     std::vector<Statistics*> live;
-    Statistics ended;
 };
 
 Registry& registry() {
@@ -20,17 +19,12 @@ Registry& registry() {
     return *r;
 }
 
+// Never destroyed (geometry/per_thread.h), so a thread's counts stay in the sum after it ends.
 struct ThreadCounters {
     Statistics statistics;
     ThreadCounters() {
         std::lock_guard lock(registry().mutex);
         registry().live.push_back(&statistics);
-    }
-    ~ThreadCounters() {
-        Registry& r = registry();
-        std::lock_guard lock(r.mutex);
-        r.ended += statistics;
-        r.live.erase(std::find(r.live.begin(), r.live.end(), &statistics));
     }
 };
 
@@ -51,14 +45,13 @@ Statistics& Statistics::operator+=(const Statistics& other) {
 }
 
 Statistics& threadStatistics() {
-    thread_local ThreadCounters counters;
-    return counters.statistics;
+    return perThread<ThreadCounters>().statistics;
 }
 
 Statistics collectStatistics() {
     Registry& r = registry();
     std::lock_guard lock(r.mutex);
-    Statistics sum = r.ended;
+    Statistics sum;
     for (const Statistics* s : r.live) sum += *s;
     return sum;
 }
@@ -66,7 +59,6 @@ Statistics collectStatistics() {
 void resetStatistics() {
     Registry& r = registry();
     std::lock_guard lock(r.mutex);
-    r.ended = {};
     for (Statistics* s : r.live) *s = {};
 }
 

@@ -256,6 +256,8 @@ private:
 
 }  // namespace
 
+void startThreadLibrary() { tbb::task_arena().initialize(); }
+
 Image render(const Scene& scene, const RenderSettings& settings, RenderReport* report) {
     using Clock = std::chrono::steady_clock;
     resetStatistics();

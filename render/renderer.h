@@ -47,6 +47,12 @@ struct RenderReport {
     Statistics statistics;
 };
 
+// Starts the thread library (oneTBB). Its first use loads another shared library, and the dynamic
+// linker stays locked for as long as any other thread is loading one: the image module's ~260 take a
+// third of a second on an idle machine and several on a busy one. Call it before such a load begins,
+// so that parsing (meshes build their kd-trees with threads) and tracing never wait for it.
+void startThreadLibrary();
+
 // A picture in linear light (or in the scene's own values where gamma handling is off).
 Image render(const Scene& scene, const RenderSettings& settings, RenderReport* report = nullptr);
 

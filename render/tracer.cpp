@@ -2,6 +2,7 @@
 
 #include "geometry/corner_weights.h"
 #include "geometry/intersect.h"
+#include "geometry/per_thread.h"
 #include "geometry/statistics.h"
 #include "geometry/surface_uv.h"
 #include "render/atmosphere.h"
@@ -594,13 +595,14 @@ struct BlockerCache {
     std::uint64_t tracer = 0;
     std::vector<std::int64_t> byLight;  // index into the drawn objects, -1 for none
 };
-thread_local BlockerCache blockers;
+
 
 }  // namespace
 
 // POV-Ray's TracePointLightShadowRay: from the surface towards the light, every object on the way
 // filters the light; an opaque one stops it.
 glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ray, glm::dvec3 color, Interiors interiors) const {
+    BlockerCache& blockers = perThread<BlockerCache>();
     if (blockers.tracer != id_) blockers = {id_, std::vector<std::int64_t>(scene_.lights.size(), -1)};
     std::int64_t& blocker = blockers.byLight[std::size_t(&light - scene_.lights.data())];
     auto filterAt = [&](const Hit& hit) {
