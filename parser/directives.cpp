@@ -472,11 +472,11 @@ void Parser::directiveDefault(const Token& directive) {
     expect(TokenKind::LeftBrace, "after #default");
     for (;;) {
         const Token& token = peek();
-        if (token.is(Keyword::Texture)) parseTexture(defaultTexture_);
-        else if (token.is(Keyword::Pigment)) parsePigment(defaultTexture_.pigment);
-        else if (token.is(Keyword::Finish)) parseFinish(defaultTexture_.finish);
+        if (token.is(Keyword::Texture)) parseTexture(defaultTexture_.edit());
+        else if (token.is(Keyword::Pigment)) parsePigment(defaultTexture_.edit().pigment);
+        else if (token.is(Keyword::Finish)) parseFinish(defaultTexture_.edit().finish);
         else if (token.is(Keyword::Normal))
-            parseNormal(defaultTexture_.normal.emplace(defaultTexture_.normal.value_or(Normal{})));
+            parseNormal(defaultTexture_.edit().normal.emplace(defaultTexture_->normal.value_or(Normal{})));
         else if (accept(TokenKind::RightBrace)) return;
         else reject(take(), "'texture', 'pigment', 'normal', 'finish' or '}' in " + directive.text);
     }

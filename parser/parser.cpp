@@ -248,7 +248,7 @@ void Parser::placeInScene(SceneObject object) {
     for (SceneObject& child : csg->children) {
         // The child's own appearance was given in the union's space; the union's, in the world's.
         // (uv-mapped children's textures follow their surfaces instead.)
-        if (child.hasTexture && !child.uvMapping) transformTexture(child.texture, object.transform);
+        if (child.hasTexture && !child.uvMapping) transformTexture(child.texture.edit(), object.transform);
         if (child.interiorTexture && !child.uvMapping) transformTexture(*child.interiorTexture, object.transform);
         if (child.interior) transformInterior(*child.interior, object.transform);
         child.transform = child.transform.then(object.transform);

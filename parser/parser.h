@@ -347,7 +347,7 @@ private:
     std::vector<Diagnostic> warnings_;
     ParseOptions options_;
     BuiltinContext builtinContext_;
-    Texture defaultTexture_;  // what #default sets: the texture of objects that give none
+    CopyOnWrite<Texture> defaultTexture_;  // what #default sets: the texture of objects that give none
     std::set<std::string> reportedFeatures_;  // what notRendered() has said already
     bool utf8Charset_ = false;  // global_settings { charset utf8 }: text looks up Unicode cmaps first
     // > 0 while reading what is reported where it is used, not where it is declared (a pattern

@@ -626,9 +626,9 @@ BlobComponent Parser::parseBlobComponent(bool sphere) {
     for (;;) {
         if (parseTransformItem(component.transform)) continue;
         const Token& token = peek();
-        if (token.is(Keyword::Pigment)) parsePigment(component.texture.pigment);
-        else if (token.is(Keyword::Finish)) parseFinish(component.texture.finish);
-        else if (token.is(Keyword::Texture)) parseTexture(component.texture);
+        if (token.is(Keyword::Pigment)) parsePigment(component.texture.edit().pigment);
+        else if (token.is(Keyword::Finish)) parseFinish(component.texture.edit().finish);
+        else if (token.is(Keyword::Texture)) parseTexture(component.texture.edit());
         else if (token.is(Keyword::Normal)) skipBlock(take());
         else if (accept(TokenKind::RightBrace)) break;
         else reject(take(), "a blob component modifier or '}'");
@@ -828,7 +828,7 @@ void Parser::parseMeshTriangle(MeshData& data, bool smooth) {
         }
     }
     auto addTexture = [&](int slot) {
-        Texture texture = defaultTexture_;
+        Texture texture = *defaultTexture_;
         parseTexture(texture);
         triangle.textures[slot] = int(data.textures.size());
         data.textures.push_back(texture);
@@ -884,7 +884,7 @@ Shape Parser::parseMesh2() {
     readList(Keyword::NormalVectors, [&](int) { data->normals.push_back(parseVector()); });
     readList(Keyword::UvVectors, [&](int) { data->uvs.push_back(parseUvVector()); });
     readList(Keyword::TextureList, [&](int) {
-        Texture texture = defaultTexture_;
+        Texture texture = *defaultTexture_;
         parseTexture(texture);
         data->textures.push_back(texture);
     });

@@ -861,7 +861,7 @@ Map Parser::parseBlendMap(const char* what, PatternKind owner, ReadItem readItem
 
 PigmentMap Parser::parsePigmentMap(PatternKind owner) {
     return parseBlendMap<PigmentMap, Pigment>("pigment_map", owner, [this] {
-        Pigment pigment = defaultTexture_.pigment;
+        Pigment pigment = defaultTexture_->pigment;
         parsePigmentBody(pigment, PatternContext::Pigment);
         return pigment;
     });
@@ -877,7 +877,7 @@ DensityMap Parser::parseDensityMap(PatternKind owner) {
 
 NormalMap Parser::parseNormalMap(PatternKind owner) {
     return parseBlendMap<NormalMap, Normal>("normal_map", owner, [this] {
-        Normal normal = defaultTexture_.normal.value_or(Normal{});
+        Normal normal = defaultTexture_->normal.value_or(Normal{});
         parseNormalBody(normal);
         return normal;
     });
@@ -994,7 +994,7 @@ void Parser::parsePigmentBody(Pigment& pigment, PatternContext context) {
         pigment.pattern.kind = PatternKind::Plain;
         pigment.color = parseColor();
     } else if (pigment.pattern.kind == PatternKind::UvMapping) {
-        Pigment inner = density ? Pigment{} : defaultTexture_.pigment;
+        Pigment inner = density ? Pigment{} : defaultTexture_->pigment;
         parsePigmentBody(inner, context);
         PigmentMap map;
         map.entries.push_back({0.0, std::make_shared<const Pigment>(std::move(inner))});
@@ -1045,7 +1045,7 @@ void Parser::parsePigmentList(Pigment& pigment, int count, PatternContext contex
         for (int i = 0; i < count && peek().is(itemKeyword); ++i) {
             take();
             expect(TokenKind::LeftBrace, "to open the list entry");
-            Pigment item = context == PatternContext::Density ? Pigment{} : defaultTexture_.pigment;
+            Pigment item = context == PatternContext::Density ? Pigment{} : defaultTexture_->pigment;
             parsePigmentBody(item, context);
             expect(TokenKind::RightBrace, "to close the list entry");
             map.entries.push_back({double(i), std::make_shared<const Pigment>(std::move(item))});
@@ -1088,7 +1088,7 @@ void Parser::parseNormalBody(Normal& normal) {
     if (auto declared = acceptDeclared<Normal>("normal")) normal = std::move(*declared);
     const int listCount = parsePatternKind(normal.pattern, PatternContext::Normal, &normal);
     if (normal.pattern.kind == PatternKind::UvMapping && listCount == 1) {
-        Normal inner = defaultTexture_.normal.value_or(Normal{});
+        Normal inner = defaultTexture_->normal.value_or(Normal{});
         parseNormalBody(inner);
         NormalMap map;
         map.entries.push_back({0.0, std::make_shared<const Normal>(std::move(inner))});
@@ -1096,7 +1096,7 @@ void Parser::parseNormalBody(Normal& normal) {
     } else if (listCount > 0) {
         NormalMap map;
         for (int i = 0; i < listCount && peek().is(Keyword::Normal); ++i) {
-            Normal item = defaultTexture_.normal.value_or(Normal{});
+            Normal item = defaultTexture_->normal.value_or(Normal{});
             parseNormal(item);
             map.entries.push_back({double(i), std::make_shared<const Normal>(std::move(item))});
             acceptComma();
@@ -1291,7 +1291,7 @@ Texture Parser::parseLayeredTextures() {
 // those came, tiles, material_map or a pattern with a texture_map. `texture { }` is the default texture.
 Texture Parser::parseTextureBody() {
     const SourceLocation start = peek().location;
-    Texture texture = defaultTexture_;
+    Texture texture = *defaultTexture_;
     bool modified = false;
     if (auto declared = acceptDeclared<Texture>("texture")) {
         texture = std::move(*declared);
@@ -1380,7 +1380,7 @@ Texture Parser::parseTextureBody() {
         }
         break;
     }
-    if (patterned.pattern.kind == PatternKind::None) return defaultTexture_;
+    if (patterned.pattern.kind == PatternKind::None) return *defaultTexture_;
     checkPattern(patterned.pattern, start, !patterned.map.entries.empty() || listed);
     if (patterned.map.entries.empty() && !listed && patterned.pattern.kind != PatternKind::UvMapping)
         throw SceneError(start, "patterned texture must have texture_map");
@@ -1639,10 +1639,10 @@ bool Parser::parseAppearanceModifier(SceneObject& object) {
         if (!object.hasTexture) {
             object.texture = defaultTexture_;
             object.hasTexture = true;
-        } else if (!object.texture.top().isPlain()) {
-            addLayer(object.texture, defaultTexture_, token.location);
+        } else if (!object.texture->top().isPlain()) {
+            addLayer(object.texture.edit(), *defaultTexture_, token.location);
         }
-        return object.texture.top();
+        return object.texture.edit().top();
     };
     switch (token.keyword) {
     case Keyword::Texture: {
@@ -1650,7 +1650,7 @@ bool Parser::parseAppearanceModifier(SceneObject& object) {
         Texture texture;
         parseTexture(texture);
         if (object.hasTexture) {
-            addLayer(object.texture, std::move(texture), where);
+            addLayer(object.texture.edit(), std::move(texture), where);
         } else {
             object.texture = std::move(texture);
             object.hasTexture = true;
@@ -1682,7 +1682,7 @@ bool Parser::parseAppearanceModifier(SceneObject& object) {
     }
     case Keyword::Material: {
         Material material;
-        if (object.hasTexture) material.texture = object.texture;
+        if (object.hasTexture) material.texture = *object.texture;
         material.interiorTexture = object.interiorTexture;
         material.interior = object.interior;
         parseMaterial(material);
@@ -1702,7 +1702,7 @@ bool Parser::parseAppearanceModifier(SceneObject& object) {
 // A uv-mapped object's textures stay where they are: they follow the surface's coordinates already.
 void Parser::moveObject(SceneObject& object, const Transform& step, Keyword kind) {
     placeShape(object, step, kind);
-    if (object.hasTexture && !object.uvMapping) transformTexture(object.texture, step);
+    if (object.hasTexture && !object.uvMapping) transformTexture(object.texture.edit(), step);
     if (object.interiorTexture && !object.uvMapping) transformTexture(*object.interiorTexture, step);
     if (object.interior) transformInterior(*object.interior, step);
 }
@@ -1714,17 +1714,17 @@ std::optional<Value> Parser::parseDeclaredAppearance() {
     switch (next.keyword) {
     case Keyword::Texture: return makeThing(parseLayeredTextures());
     case Keyword::Pigment: {
-        Pigment pigment = defaultTexture_.pigment;
+        Pigment pigment = defaultTexture_->pigment;
         parsePigment(pigment);
         return makeThing(std::move(pigment));
     }
     case Keyword::Finish: {
-        Finish finish = defaultTexture_.finish;
+        Finish finish = defaultTexture_->finish;
         parseFinish(finish);
         return makeThing(std::move(finish));
     }
     case Keyword::Normal: {
-        Normal normal = defaultTexture_.normal.value_or(Normal{});
+        Normal normal = defaultTexture_->normal.value_or(Normal{});
         parseNormal(normal);
         return makeThing(std::move(normal));
     }

@@ -9,7 +9,7 @@ Appearances::Appearances(const Scene& scene) {
         Appearance top;
         // A top-level object's texture is already in world space, and one it does not give is
         // #default's, which the parser has put there.
-        top.texture = &object.texture;
+        top.texture = &*object.texture;
         top.interior = object.interior ? &*object.interior : &interiors_.emplace_back();
         add(object, Transform{}, top);
     }
@@ -26,7 +26,7 @@ void Appearances::add(const SceneObject& object, const Transform& parentToWorld,
     // What the object gives itself was written in its parent's space; a uv-mapped object's textures
     // follow its surface's coordinates instead, wherever it is moved.
     const Transform ownToWorld = object.uvMapping ? Transform{} : parentToWorld;
-    if (object.hasTexture) inherited.texture = worldTexture(object.texture, ownToWorld);
+    if (object.hasTexture) inherited.texture = worldTexture(*object.texture, ownToWorld);
     if (object.interiorTexture) inherited.interiorTexture = worldTexture(*object.interiorTexture, ownToWorld);
     if (object.interior) inherited.interior = &*object.interior;
     inherited.noShadow = inherited.noShadow || object.noShadow;

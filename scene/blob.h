@@ -1,6 +1,7 @@
 #pragma once
 // blob: a field summed from spherical and cylindrical components, drawn where it reaches the threshold.
 
+#include "scene/copy_on_write.h"
 #include "scene/texture.h"
 #include "scene/transform.h"
 
@@ -22,7 +23,7 @@ struct BlobComponent {
     double strength = 1.0;
     // A component may carry its own texture and transformations (after its own position).
     bool hasTexture = false;
-    Texture texture;
+    CopyOnWrite<Texture> texture;
     Transform transform;
 };
 

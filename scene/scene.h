@@ -5,6 +5,7 @@
 #include "scene/boxed.h"
 #include "scene/camera.h"
 #include "scene/color.h"
+#include "scene/copy_on_write.h"
 #include "scene/interior.h"
 #include "scene/light.h"
 #include "scene/shape.h"
@@ -29,7 +30,7 @@ struct ObjectPhotons {
 
 struct SceneObject {
     Shape shape;
-    Texture texture;  // in world space: transformations of the object have moved it along
+    CopyOnWrite<Texture> texture;  // in world space: transformations of the object have moved it along
     Transform transform;  // object space to world space
     bool hasTexture = false;  // false: the object takes its parent's texture, or #default's
     // interior_texture: how the inside of the surface looks (needs the outside texture given too).

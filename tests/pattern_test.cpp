@@ -30,7 +30,7 @@ Pattern parsePattern(const std::string& pattern) {
     SourceManager sources;
     const FileId file = sources.add("pattern_test.pov", "#version 3.7; plane { y, 0 pigment { " + pattern + " } }");
     const ParseResult result = parseScene(sources, file, ParseOptions{});
-    return result.scene.objects.at(0).texture.top().pigment.pattern;
+    return result.scene.objects.at(0).texture->top().pigment.pattern;
 }
 
 void expectValues(const std::string& pattern, const std::array<double, 4>& expected,

@@ -107,15 +107,15 @@ TEST(SurfaceUv, HitsCarryTheirPointInTheShapesOwnSpace) {
 TEST(SurfaceUv, UvMappedObjectsKeepTheirTexturesInPlace) {
     // Later transformations move the surface and its uv, not the texture looked up at <u, v, 0>.
     const Scene scene = parse("box { 0, 1 uv_mapping pigment { gradient x } translate <3, 0, 0> scale 2 }");
-    const Pigment& pigment = scene.objects.at(0).texture.top().pigment;
+    const Pigment& pigment = scene.objects.at(0).texture->top().pigment;
     EXPECT_TRUE(pigment.pattern.warps.warps.empty());
     const Scene moved = parse("box { 0, 1 pigment { gradient x } translate <3, 0, 0> }");
-    EXPECT_FALSE(moved.objects.at(0).texture.top().pigment.pattern.warps.warps.empty());
+    EXPECT_FALSE(moved.objects.at(0).texture->top().pigment.pattern.warps.warps.empty());
 }
 
 TEST(SurfaceUv, UvMappingPigmentLooksItsItemUpAtUv) {
     const Scene scene = parse("plane { z, 0 pigment { uv_mapping gradient x scale 0.5 } }");
-    const Pigment& pigment = scene.objects.at(0).texture.top().pigment;
+    const Pigment& pigment = scene.objects.at(0).texture->top().pigment;
     ASSERT_EQ(unevaluatedPart(pigment), "");
     SurfacePoint surface;
     surface.point = {0.9, 0.9, 0};
@@ -131,7 +131,7 @@ TEST(SurfaceUv, UvMappingPigmentLooksItsItemUpAtUv) {
 
 TEST(SurfaceUv, UvMappingNormalBendsByTheSlopeInUv) {
     const Scene scene = parse("plane { z, 0 normal { uv_mapping gradient x 0.5 } }");
-    const Normal& normal = *scene.objects.at(0).texture.top().normal;
+    const Normal& normal = *scene.objects.at(0).texture->top().normal;
     ASSERT_EQ(unevaluatedPart(normal), "");
     SurfacePoint surface;
     surface.uv = {0.5, 0.5};
