@@ -4,7 +4,6 @@
 #include "geometry/intersect.h"
 #include "geometry/per_thread.h"
 #include "geometry/statistics.h"
-#include "geometry/surface_uv.h"
 #include "render/atmosphere.h"
 #include "render/camera_rays.h"
 #include "render/finish_terms.h"
@@ -324,7 +323,9 @@ Tracer::Radiance Tracer::throughAtmosphere(const Ray& ray, double depth, const R
 
 SurfacePoint Tracer::surfaceAt(const Ray& ray, const Hit& hit, const glm::dvec3& normal) const {
     SurfacePoint surface{ray.at(hit.distance), normal, ray.direction};
-    surface.uv = surfaceUv(*hit.primitive, hit.element, hit.localPoint, surface.point);
+    surface.primitive = hit.primitive;
+    surface.element = hit.element;
+    surface.localPoint = hit.localPoint;
     return surface;
 }
 

@@ -15,6 +15,7 @@ add_library(povtrace_texture STATIC
   pigment_color.cpp
   shape_patterns.cpp
   surface_patterns.cpp
+  surface_point.cpp
   texture_functions.cpp
   tiling_pattern.cpp
   warps.cpp
