@@ -1032,8 +1032,8 @@ void Parser::parsePigmentBody(Pigment& pigment, PatternContext context) {
         break;
     }
     checkPattern(pigment.pattern, start, !std::holds_alternative<std::monostate>(pigment.map));
-    if (density) notRendered(start, "density");
-    else if (std::string part = unevaluatedPart(pigment); !part.empty()) notRendered(start, "pigment " + part);
+    if (std::string part = unevaluatedPart(pigment); !part.empty())
+        notRendered(start, (density ? "density " : "pigment ") + part);
 }
 
 // The list after checker, hexagon, brick...: pigment { } entries, or colours (density { } entries or
@@ -1501,7 +1501,7 @@ void Parser::parseInterior(Interior& interior) {
 //         [ratio F] [jitter F] [aa_level N] [aa_threshold F] [collect B] [absorption C] [emission C]
 //         [scattering { TYPE, C [eccentricity F] [extinction F] }] [density { }...] [TRANSFORMATIONS] }
 void Parser::parseMedia(Media& media) {
-    const Token keyword = take();
+    take();
     expect(TokenKind::LeftBrace, "after 'media'");
     if (auto declared = acceptDeclared<Media>("media")) media = std::move(*declared);
     for (;;) {
@@ -1582,7 +1582,6 @@ void Parser::parseMedia(Media& media) {
         default: reject(token, "a media item or '}'");
         }
     }
-    notRendered(keyword.location, "media");
 }
 
 // material { [IDENTIFIER] [texture { }...] [interior_texture { }...] [interior { }] [TRANSFORMATIONS] }

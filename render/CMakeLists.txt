@@ -5,6 +5,7 @@ add_library(povtrace_render STATIC
   finish_terms.cpp
   iridescence.cpp
   light_ray.cpp
+  media.cpp
   object_index.cpp
   tracer.cpp
   gamma.cpp

@@ -104,6 +104,7 @@ bool Tracer::Interiors::leave(const Interior* interior) {
 
 Tracer::Tracer(const Scene& scene, bool alphaBackground)
     : scene_(scene), appearances_(scene), alphaBackground_(alphaBackground) {
+    for (const Media& media : scene.atmosphere) atmosphere_.push_back(&media);
     // What the renderer draws so far: every object the geometry module intersects through and
     // through. The parser reports the rest as not rendered.
     for (const SceneObject& object : scene.objects) {
@@ -219,7 +220,13 @@ Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState&
     RayState here = state;
     // A ray that only carries on through a surface (no bending) does not count as a new level.
     if (kind != RayKind::Transmitted) ++here.level;
-    const Radiance seen = found ? surfaceColor(ray, hit, weight, here) : background(ray, here);
+    Radiance seen = found ? surfaceColor(ray, hit, weight, here) : background(ray, here);
+    // The media of the objects the ray is inside, over its way to the surface (POV-Ray's
+    // ComputeTextureColour): only where every one of them is hollow.
+    if (found && !state.interiors.empty() && inHollow(state.interiors)) {
+        if (const std::vector<const Media*> media = mediaOf(state.interiors); !media.empty())
+            seen = throughMedia(media, ray, hit.distance, seen, state.interiors);
+    }
     return throughAtmosphere(ray, found ? hit.distance : kNoHitDepth, seen, state);
 }
 
@@ -313,12 +320,62 @@ double rayRandom(const Ray& ray) {
 // every ray whose way is not inside a solid object.
 Tracer::Radiance Tracer::throughAtmosphere(const Ray& ray, double depth, const Radiance& seen,
                                            const RayState& state) const {
-    if ((scene_.rainbows.empty() && scene_.fogs.empty()) || !inHollow(state.interiors)) return seen;
+    if ((scene_.rainbows.empty() && scene_.fogs.empty() && scene_.atmosphere.empty()) || !inHollow(state.interiors))
+        return seen;
     Color c{seen.rgb, 0.0, seen.transmit};
     if (!scene_.rainbows.empty())
         c = applyRainbows(scene_.rainbows, ray, depth, c, lookup_, [&ray] { return rayRandom(ray); });
+    if (!scene_.atmosphere.empty()) {
+        const Radiance through = throughMedia(atmosphere_, ray, depth, {c.rgb, c.transmit}, state.interiors);
+        c.rgb = through.rgb;
+        c.transmit = through.transmit;
+    }
     if (!scene_.fogs.empty()) c = applyFogs(scene_.fogs, ray, depth, c, false, lookup_);
     return {c.rgb, c.transmit};
+}
+
+std::vector<const Media*> Tracer::mediaOf(const Interiors& interiors) const {
+    std::vector<const Media*> media;
+    for (int i = 0; i < interiors.size(); ++i)
+        for (const Media& m : interiors.at(i)->media) media.push_back(&m);
+    return media;
+}
+
+MediaEffect Tracer::mediaEffect(const std::vector<const Media*>& media, const Ray& ray, double depth, bool shadowRay,
+                                const Interiors& interiors) const {
+    // What a medium scatters comes from the lights as a surface there would see them: through the
+    // objects (and their media) on the way, as the ray's own interiors begin it (POV-Ray's TestShadow
+    // from each sample).
+    const LightReaching reaching = [&](std::size_t index, const glm::dvec3& point, glm::dvec3& color,
+                                       glm::dvec3& towards) {
+        const LightSource& light = scene_.lights[index];
+        const LightRay toLight = lightRay(light, point);
+        towards = toLight.direction;
+        color = light.color.rgb * lightAttenuation(light, point, toLight);
+        if (isBlack(color)) return false;
+        RayState state;
+        state.interiors = interiors;
+        color = lightThroughShadows(light, toLight, point, color, state);
+        if (light.mediaAttenuation && light.mediaInteraction && !scene_.fogs.empty() && inHollow(interiors))
+            color = applyFogs(scene_.fogs, {point, toLight.direction}, toLight.distance, Color{color}, true, lookup_).rgb;
+        return !isBlack(color);
+    };
+    // Numbers for method 1 and jitter that depend only on the ray, as rayRandom's do.
+    std::uint64_t seed = std::bit_cast<std::uint64_t>(rayRandom(ray)) ^ std::bit_cast<std::uint64_t>(depth);
+    const std::function<double()> random = [&seed] {
+        seed += 0x9E3779B97F4A7C15ull;
+        std::uint64_t z = seed;
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return double((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+    };
+    return integrateMedia(media, {ray, depth, shadowRay}, scene_.lights, reaching, lookup_, random);
+}
+
+Tracer::Radiance Tracer::throughMedia(const std::vector<const Media*>& media, const Ray& ray, double depth,
+                                      const Radiance& seen, const Interiors& interiors) const {
+    const MediaEffect effect = mediaEffect(media, ray, depth, false, interiors);
+    return {effect.apply(seen.rgb), seen.transmit * greyscale(effect.transmittance)};
 }
 
 SurfacePoint Tracer::surfaceAt(const Ray& ray, const Hit& hit, const glm::dvec3& normal) const {
@@ -622,6 +679,7 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
         if (blocks) return glm::dvec3(0.0);
     }
     bool filtered = false;  // light passed a clear object already
+    const bool attenuate = light.mediaAttenuation && light.mediaInteraction && !atmosphere_.empty();
     for (;;) {
         // The nearest object on the way, unless an opaque one turns up first: that one leaves the
         // light black whatever lies before it, and the walk can stop there.
@@ -641,13 +699,24 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
             return glm::dvec3(0.0);
         }
         const Hit& hit = search.hit;
-        if (!hit.primitive) return color;
+        if (!hit.primitive) {
+            if (attenuate && distance > kShadowTolerance && inHollow(interiors))
+                color = mediaEffect(atmosphere_, ray, distance, true, interiors).apply(color);
+            return color;
+        }
         color *= filterAt(hit);
         if (isBlack(color)) {
             if (!filtered) blocker = search.item;
             return glm::dvec3(0.0);
         }
         filtered = true;
+        // The media of the objects the shadow ray is inside dim the light on its way to this surface
+        // (POV-Ray's ComputeShadowColour); those of the scene, for a light with media_attenuation.
+        if (!interiors.empty() && inHollow(interiors)) {
+            if (const std::vector<const Media*> media = mediaOf(interiors); !media.empty())
+                color = mediaEffect(media, ray, hit.distance, true, interiors).apply(color);
+        }
+        if (attenuate && inHollow(interiors)) color = mediaEffect(atmosphere_, ray, hit.distance, true, interiors).apply(color);
         // The ray enters the object here, or leaves it.
         const Interior* interior = appearances_.of(hit.primitive).interior;
         if (interiors.empty() || !interiors.leave(interior)) interiors.enter(interior);

@@ -9,6 +9,7 @@
 #include "geometry/ray.h"
 #include "geometry/statistics.h"
 #include "render/appearance.h"
+#include "render/media.h"
 #include "render/object_index.h"
 #include "scene/scene.h"
 #include "texture/lookup_settings.h"
@@ -96,6 +97,14 @@ private:
     Radiance background(const Ray& ray, const RayState& state) const;
     // What the rainbows and fogs do to the colour a ray brought back from `depth` along it.
     Radiance throughAtmosphere(const Ray& ray, double depth, const Radiance& seen, const RayState& state) const;
+    // The media of the interiors, outermost first, each interior's in the order written.
+    std::vector<const Media*> mediaOf(const Interiors& interiors) const;
+    // What `media` do over the first `depth` of the ray; a ray that starts inside `interiors` looks
+    // for the lights that its media scatter from there.
+    MediaEffect mediaEffect(const std::vector<const Media*>& media, const Ray& ray, double depth, bool shadowRay,
+                            const Interiors& interiors) const;
+    Radiance throughMedia(const std::vector<const Media*>& media, const Ray& ray, double depth, const Radiance& seen,
+                          const Interiors& interiors) const;
     // Whether every interior the ray is in is hollow: only then does the atmosphere fill its way
     // (POV-Ray's hollow rays).
     bool inHollow(const Interiors& interiors) const;
@@ -160,6 +169,7 @@ private:
     std::unique_ptr<ObjectIndex> index_;  // over drawn_
     std::uint64_t id_ = 0;                // tells this tracer's per-thread caches from another's
     LookupSettings lookup_;  // the scene's gamma, for looking images up
+    std::vector<const Media*> atmosphere_;  // the scene's media, those outside any object
     std::unordered_set<const Interior*> solidInteriors_;  // those of objects not declared hollow
     Interiors cameraInteriors_;  // containing(camera location), shared by the rays of a perspective camera
     // Where camera rays start (a point, or an orthographic camera's rectangle with a margin) and the
