@@ -77,6 +77,13 @@ Color defaultListEntry(const ColorMap& defaults, double index) {
     return defaults.entries[std::min(std::size_t(std::max(index, 0.0)), last)].item;
 }
 
+// A density_map holds densities as a pigment_map holds pigments, and is looked up the same way.
+const std::vector<BlendMapEntry<std::shared_ptr<const Pigment>>>* subPigments(const Pigment& pigment) {
+    if (const auto* map = std::get_if<PigmentMap>(&pigment.map)) return &map->entries;
+    if (const auto* map = std::get_if<DensityMap>(&pigment.map)) return &map->entries;
+    return nullptr;
+}
+
 Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings, const SurfacePoint* surface) {
     switch (pigment.pattern.kind) {
     case PatternKind::None: return Color{};
@@ -103,7 +110,7 @@ Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSetti
     };
     auto plain = [](const Color& c) { return c; };
     if (pattern.kind == PatternKind::Average) {
-        if (const auto* map = std::get_if<PigmentMap>(&pigment.map)) return average(map->entries, subPigment);
+        if (const auto* entries = subPigments(pigment)) return average(*entries, subPigment);
         if (const auto* map = std::get_if<ColorMap>(&pigment.map)) return average(map->entries, plain);
         return Color{};
     }
@@ -112,13 +119,13 @@ Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSetti
     if (isList(pattern.kind)) {
         std::optional<Color> found;
         if (const auto* map = std::get_if<ColorMap>(&pigment.map)) found = listEntry(map->entries, value, plain);
-        if (const auto* map = std::get_if<PigmentMap>(&pigment.map)) found = listEntry(map->entries, value, subPigment);
+        if (const auto* entries = subPigments(pigment)) found = listEntry(*entries, value, subPigment);
         return found ? *found : defaultListEntry(defaults, value);
     }
     if (const auto* map = std::get_if<ColorMap>(&pigment.map); map && !map->entries.empty())
         return lookUp(map->entries, value, plain);
-    if (const auto* map = std::get_if<PigmentMap>(&pigment.map); map && !map->entries.empty())
-        return lookUp(map->entries, value, subPigment);
+    if (const auto* entries = subPigments(pigment); entries && !entries->empty())
+        return lookUp(*entries, value, subPigment);
     return lookUp(defaults.entries, value, plain);
 }
 
@@ -128,9 +135,8 @@ std::string unevaluatedPart(const Pigment& pigment) {
     if (std::string part = unevaluatedPart(pigment.pattern); !part.empty()) return part;
     if (pigment.pattern.kind == PatternKind::ImageMap)
         if (std::string part = unevaluatedPart(pigment.pattern.image); !part.empty()) return part;
-    if (std::holds_alternative<DensityMap>(pigment.map)) return "density_map";
-    if (const auto* map = std::get_if<PigmentMap>(&pigment.map)) {
-        for (const auto& entry : map->entries)
+    if (const auto* entries = subPigments(pigment)) {
+        for (const auto& entry : *entries)
             if (entry.item)
                 if (std::string part = unevaluatedPart(*entry.item); !part.empty()) return part;
     }
