@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 namespace povtrace {
 namespace {
@@ -86,6 +87,29 @@ TEST(Media, DensitySamplesStopShortOfTheIntervalsEnd) {
                             {1.0, Color{glm::dvec3(1.0)}}}};
     media.densities.push_back(density);
     EXPECT_NEAR(integrate(media, 0.99).emitted.r, 0.0, 1e-12);
+}
+
+TEST(Media, DensityMapPicksDensitiesAsAPigmentMapPicksPigments) {
+    // gradient x over a density_map: density 0.2 below x = 0.5, 0.8 from there; a ray along z at
+    // x = 0.25 then x = 0.75 sees a constant density along its way (4 units of emission 0.5).
+    Media media;
+    media.emission = glm::dvec3(0.5);
+    Pigment density;
+    density.pattern = makePattern(PatternKind::Gradient);
+    density.pattern.gradient = {1, 0, 0};
+    auto plain = [](double d) {
+        auto p = std::make_shared<Pigment>();
+        p->color = Color{glm::dvec3(d)};
+        return std::shared_ptr<const Pigment>(p);
+    };
+    density.map = DensityMap{{{0.5, plain(0.2)}, {0.5, plain(0.8)}}};
+    media.densities.push_back(density);
+    const std::function<double()> random = never;
+    const auto emitted = [&](double x) {
+        return integrateMedia({&media}, {{{x, 0, 0}, {0, 0, 1}}, 4.0, false}, {}, {}, LookupSettings{}, random).emitted.r;
+    };
+    EXPECT_NEAR(emitted(0.25), 0.2 * 0.5 * 4.0, 1e-12);
+    EXPECT_NEAR(emitted(0.75), 0.8 * 0.5 * 4.0, 1e-12);
 }
 
 TEST(Media, ShadowRaysWithoutExtinctionPassUntouched) {
