@@ -44,9 +44,7 @@ Statistics& Statistics::operator+=(const Statistics& other) {
     return *this;
 }
 
-Statistics& threadStatistics() {
-    return perThread<ThreadCounters>().statistics;
-}
+Statistics& registerThreadStatistics() { return perThread<ThreadCounters>().statistics; }
 
 Statistics collectStatistics() {
     Registry& r = registry();

@@ -35,8 +35,14 @@ struct Statistics {
     Statistics& operator+=(const Statistics& other);
 };
 
-// This thread's counters.
-Statistics& threadStatistics();
+Statistics& registerThreadStatistics();
+// This thread's counters. Inline, since every ray and every test counts: a pointer per thread, never
+// destroyed (see geometry/per_thread.h), set on the thread's first count.
+inline thread_local Statistics* threadCounters = nullptr;
+inline Statistics& threadStatistics() {
+    if (!threadCounters) threadCounters = &registerThreadStatistics();
+    return *threadCounters;
+}
 // The sum of every thread's counters since the last reset. Call when no rays are being traced.
 Statistics collectStatistics();
 void resetStatistics();
