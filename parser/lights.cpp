@@ -127,9 +127,9 @@ LightSource Parser::parseLightSource() {
         }
         default: reject(token, "a light_source item or '}'");
         }
-        // The renderer draws the rest; POV-Ray's jitter is random, so it cannot be matched.
+        // The renderer draws the rest.
         switch (token.keyword) {
-        case Keyword::Jitter: case Keyword::AreaIllumination: case Keyword::ProjectedThrough:
+        case Keyword::AreaIllumination: case Keyword::ProjectedThrough:
         case Keyword::Photons:
             notRendered(token.location, "light_source " + token.text);
             break;

@@ -1,5 +1,6 @@
 add_library(povtrace_render STATIC
   appearance.cpp
+  area_light_jitter.cpp
   atmosphere.cpp
   camera_rays.cpp
   finish_terms.cpp

@@ -4,6 +4,7 @@
 #include "geometry/intersect.h"
 #include "geometry/statistics.h"
 #include "geometry/surface_uv.h"
+#include "render/area_light_jitter.h"
 #include "render/atmosphere.h"
 #include "render/camera_rays.h"
 #include "render/finish_terms.h"
@@ -676,7 +677,8 @@ glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point,
 }
 
 // POV-Ray's TraceAreaLightShadowRay: the corners of the light's grid first, each quarter subdivided
-// while the corners differ (or down to the adaptive level), averaging what reaches the point.
+// while the corners differ (or down to the adaptive level), averaging what reaches the point. A
+// jittered light moves each sample within its cell.
 glm::dvec3 Tracer::areaShadow(const LightSource& light, const glm::dvec3& point, const glm::dvec3& color,
                               const RayState& state) const {
     const AreaLight& area = light.area;
@@ -694,13 +696,15 @@ glm::dvec3 Tracer::areaShadow(const LightSource& light, const glm::dvec3& point,
         std::optional<glm::dvec3>& known = grid[std::size_t(u) * size2 + v];
         if (known) return *known;
         glm::dvec3 offset(0.0);
+        glm::dvec2 cell(u, v);
+        if (area.jitter) cell += areaLightJitter(point, std::size_t(&light - scene_.lights.data()), u, v);
         if (area.circular) {
-            double ju = double(u) / (size1 - 1) - 0.5 + 0.001, jv = double(v) / (size2 - 1) - 0.5 + 0.001;
+            double ju = cell.x / (size1 - 1) - 0.5 + 0.001, jv = cell.y / (size2 - 1) - 0.5 + 0.001;
             const double scale = std::max(std::fabs(ju), std::fabs(jv)) / std::sqrt(ju * ju + jv * jv);
             offset = axis1 * (ju * scale) + axis2 * (jv * scale);
         } else {
-            if (size1 > 1) offset += axis1 * (double(u) / (size1 - 1) - 0.5);
-            if (size2 > 1) offset += axis2 * (double(v) / (size2 - 1) - 0.5);
+            if (size1 > 1) offset += axis1 * (cell.x / (size1 - 1) - 0.5);
+            if (size2 > 1) offset += axis2 * (cell.y / (size2 - 1) - 0.5);
         }
         const LightRay toSample = lightRay(light, point, offset);
         known = pointShadow(light, toSample.distance, {point, toSample.direction}, color, state.interiors);

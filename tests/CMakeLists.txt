@@ -33,6 +33,7 @@ add_executable(povtrace_unit_tests
   julia_fractal_test.cpp
   isosurface_test.cpp
   parametric_test.cpp
+  area_light_jitter_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_texture povtrace_options
   povtrace_app GTest::gtest_main)
@@ -120,9 +121,16 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/reference)
 
 # The picture must not depend on the thread count (blocks are rendered independently; caches are
 # per thread): scenes with reflection, refraction, area lights and filtered shadows, 1 against 3 threads.
+# tests/data/threads holds scenes that POV-Ray itself does not render the same twice (jitter), so
+# that they cannot be reference scenes.
 foreach(scene reflection_forms refraction_glass filtered_shadows lights_spot_fade)
+  list(APPEND thread_scenes ${PROJECT_SOURCE_DIR}/scenes/${scene}.pov)
+endforeach()
+file(GLOB thread_only_scenes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/threads/*.pov)
+foreach(path ${thread_scenes} ${thread_only_scenes})
+  get_filename_component(scene ${path} NAME_WE)
   add_test(NAME threads.${scene}
-    COMMAND ${CMAKE_COMMAND} -DPOVTRACE=$<TARGET_FILE:povtrace> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/${scene}.pov
+    COMMAND ${CMAKE_COMMAND} -DPOVTRACE=$<TARGET_FILE:povtrace> -DSCENE=${path}
       -DOUT=${CMAKE_BINARY_DIR}/reference/${scene} -P ${CMAKE_CURRENT_SOURCE_DIR}/same_picture_any_threads.cmake)
 endforeach()
 
