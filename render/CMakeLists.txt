@@ -7,6 +7,7 @@ add_library(povtrace_render STATIC
   iridescence.cpp
   light_ray.cpp
   object_index.cpp
+  projected_light.cpp
   tracer.cpp
   gamma.cpp
   jitter.cpp

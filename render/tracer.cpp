@@ -11,6 +11,7 @@
 #include "render/gamma.h"
 #include "render/iridescence.h"
 #include "render/light_ray.h"
+#include "render/projected_light.h"
 #include "texture/blend_search.h"
 #include "texture/image_lookup.h"
 #include "texture/normal_perturbation.h"
@@ -476,7 +477,7 @@ glm::dvec3 Tracer::lightContribution(std::size_t lightIndex, const Finish& finis
         if (finish.backsideDiffuse == 0.0) return glm::dvec3(0.0);
         backside = true;
     }
-    if (!light.shadowless) {
+    if (!light.shadowless || light.projectedThrough) {
         std::optional<glm::dvec3>& cached = lightCache[lightIndex];
         if (!cached) {
             cached = lightThroughShadows(light, toLight, point, color, state);
@@ -602,6 +603,15 @@ thread_local BlockerCache blockers;
 // POV-Ray's TracePointLightShadowRay: from the surface towards the light, every object on the way
 // filters the light; an opaque one stops it.
 glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ray, glm::dvec3 color, Interiors interiors) const {
+    // The stretch next to the light where nothing can shadow it: the tolerance, or for a projected
+    // light all from the projecting object on.
+    double margin = kShadowTolerance;
+    if (light.projectedThrough) {
+        const std::optional<double> reach = projectedShadowReach(*light.projectedThrough, ray, distance);
+        if (!reach) return glm::dvec3(0.0);
+        if (light.shadowless) return color;
+        margin = std::max(margin, distance - *reach);
+    }
     if (blockers.tracer != id_) blockers = {id_, std::vector<std::int64_t>(scene_.lights.size(), -1)};
     std::int64_t& blocker = blockers.byLight[std::size_t(&light - scene_.lights.data())];
     auto filterAt = [&](const Hit& hit) {
@@ -617,7 +627,7 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     threadStatistics().countRay(RayKind::Shadow);
     if (blocker >= 0) {
         const auto found = povtrace::nearestHit(*drawn_[blocker].object, ray, kShadowTolerance, distance);
-        const bool blocks = found && found->distance < distance - kShadowTolerance &&
+        const bool blocks = found && found->distance < distance - margin &&
                             isBlack(filterAt({found->object, found->distance, found->normal, found->element, found->localPoint}));
         threadStatistics().countTest(Extra::ShadowCacheHit, blocks);
         if (blocks) return glm::dvec3(0.0);
@@ -628,7 +638,7 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
         // light black whatever lies before it, and the walk can stop there.
         NearestHit search{*this, ray, kShadowTolerance, {}, -1};
         bool blocked = false;
-        double nearest = distance - kShadowTolerance;
+        double nearest = distance - margin;
         const auto passes = [](const SceneObject& object) { return object.noShadow; };
         index_->forEachCandidate(ray, nearest, [&](std::uint32_t item, double& maxDistance) {
             const std::int64_t before = search.item;

@@ -34,6 +34,7 @@ add_executable(povtrace_unit_tests
   isosurface_test.cpp
   parametric_test.cpp
   area_light_jitter_test.cpp
+  projected_light_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_texture povtrace_options
   povtrace_app GTest::gtest_main)
