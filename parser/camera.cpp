@@ -73,18 +73,32 @@ void Parser::parseCamera() {
             continue;
         }
         switch (item) {
-        case Keyword::Aperture: camera.blur.aperture = parseFloat(); notRendered(token.location, "focal blur"); break;
+        case Keyword::Aperture: camera.blur.aperture = parseFloat(); break;
         case Keyword::BlurSamples: {
-            camera.blur.maxSamples = int(parseFloat());
+            // blur_samples MAX or MIN, MAX; a MAX of 0 is none.
+            const Token first = peek();
+            const int count = int(parseFloat());
+            if (count <= 0) throw SceneError(first.location, "illegal number of focal blur samples");
             acceptComma();
-            if (beginsFloat(peekOperator())) {
-                camera.blur.minSamples = camera.blur.maxSamples;
-                camera.blur.maxSamples = int(parseFloat());
-            }
+            const int second = beginsFloat(peekOperator()) ? int(parseFloat()) : 0;
+            camera.blur.minSamples = second == 0 ? 0 : count;
+            camera.blur.maxSamples = second == 0 ? count : second;
+            if (camera.blur.minSamples > camera.blur.maxSamples)
+                throw SceneError(first.location, "focal blur samples minimum must not be larger than maximum");
             break;
         }
-        case Keyword::Confidence: camera.blur.confidence = parseFloat(); break;
-        case Keyword::Variance: camera.blur.variance = parseFloat(); break;
+        case Keyword::Confidence: {
+            const double confidence = parseFloat();
+            if (confidence > 0.0 && confidence < 1.0) camera.blur.confidence = confidence;
+            else warn(token.location, "illegal confidence value; the default is used");
+            break;
+        }
+        case Keyword::Variance: {
+            const double variance = parseFloat();
+            if (variance >= 0.0 && variance <= 1.0) camera.blur.variance = variance;
+            else warn(token.location, "illegal variance value; the default is used");
+            break;
+        }
         case Keyword::FocalPoint: camera.blur.focalPoint = parseVector(); break;
         case Keyword::Bokeh: skipBlock(token); break;
         case Keyword::Normal: camera.hasNormal = true; skipBlock(token); break;
@@ -149,6 +163,13 @@ void Parser::parseCamera() {
             camera.right *= k1 / k2;
             camera.up *= k1 / k2;
         }
+    }
+    // The focal plane lies as far as focal_point, or as the direction is long, before any
+    // transformation (POV-Ray's Parse_Camera).
+    if (!copied) {
+        FocalBlur& blur = camera.blur;
+        blur.focalDistance = blur.focalPoint ? glm::length(*blur.focalPoint - camera.location) : glm::length(camera.direction);
+        if (blur.focalDistance == 0.0) blur.focalDistance = 1.0;
     }
     // Transformations move the finished camera, whatever their place among the items.
     camera.location = transform.point(camera.location);

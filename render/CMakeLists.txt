@@ -3,6 +3,8 @@ add_library(povtrace_render STATIC
   area_light_jitter.cpp
   atmosphere.cpp
   camera_rays.cpp
+  chi_square.cpp
+  focal_blur.cpp
   finish_terms.cpp
   iridescence.cpp
   light_ray.cpp

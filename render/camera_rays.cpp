@@ -136,6 +136,7 @@ int faceCount(const SceneObject& object) { return int(std::get<Mesh>(object.shap
 }  // namespace
 
 CameraRays::CameraRays(const Camera& camera) : camera_(camera) {
+    if (FocalBlurLens::enabled(camera)) lens_.emplace(camera);
     if (camera.projection != Projection::MeshCamera) return;
     const MeshCameraSetup& setup = camera.mesh;
     if (setup.distribution <= 1) raysPerSample_ = setup.raysPerPixel;
@@ -180,6 +181,7 @@ std::optional<Ray> CameraRays::operator()(double x, double y, int width, int hei
     case Projection::Spherical: ray = spherical(camera_, f, sx, sy); break;
     default: ray = Ray{f.location, f.direction + sx * f.right + sy * f.up}; break;
     }
+    if (ray && lens_) return lens_->deflect(*ray, x + 0.5, y - 0.5, number);
     if (ray) ray->direction = glm::normalize(ray->direction);
     return ray;
 }

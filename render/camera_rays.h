@@ -3,6 +3,7 @@
 
 #include "geometry/bounds.h"
 #include "geometry/ray.h"
+#include "render/focal_blur.h"
 #include "scene/camera.h"
 
 #include <array>
@@ -17,6 +18,10 @@ public:
 
     // How many rays each sample traces and averages: a mesh camera's rays per pixel, else one.
     int raysPerSample() const { return raysPerSample_; }
+
+    // The camera's focal blur, if it blurs: then a sample is the lens's pixel, and ray `number` leaves
+    // from the lens's point `number`.
+    const FocalBlurLens* lens() const { return lens_ ? &*lens_ : nullptr; }
 
     // Ray `number` through image position (x, y), in pixels from the top-left corner of the picture,
     // or none where the projection sees nothing (outside a fisheye's circle, beyond a mesh camera's
@@ -35,6 +40,7 @@ private:
 
     const Camera& camera_;
     int raysPerSample_ = 1;
+    std::optional<FocalBlurLens> lens_;
     // Mesh camera: the faces before each mesh (a running count), and for distribution 3 the faces
     // whose uv box meets each tenth of u by each tenth of v, in face order.
     std::vector<int> facesBefore_;

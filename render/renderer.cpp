@@ -84,6 +84,18 @@ public:
 private:
     // POV-Ray's pixel coordinates: an integer (x, y) is the centre of that pixel.
     Sample trace(double x, double y) const {
+        if (const FocalBlurLens* lens = cameraRays_.lens()) {
+            const glm::dvec4 c = lens->pixel(x, y, [&](double sx, double sy, int number) -> std::optional<glm::dvec4> {
+                const std::optional<Ray> ray = cameraRays_(sx, sy, settings_.width, settings_.height, number);
+                if (!ray) return std::nullopt;
+                const glm::dvec4 traced = tracer_.trace(*ray);
+                // Without an alpha channel the lens's variance test sees no transmittance (measured:
+                // under POV-Ray's default clear background a blurred horizon samples as under an
+                // opaque black one; counting the background's transmit there samples it longer).
+                return glm::dvec4(traced.r, traced.g, traced.b, settings_.outputAlpha ? 1.0 - traced.a : 0.0);
+            });
+            return c;
+        }
         // The traced rays' colours and transparencies are averaged; none traced is transparent black.
         glm::dvec4 sum(0.0);
         int traced = 0;

@@ -5,6 +5,7 @@
 #include <glm/vec3.hpp>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace povtrace {
@@ -23,14 +24,17 @@ enum class Projection {
     MeshCamera,
 };
 
-// aperture > 0 turns focal blur on.
+// aperture (not 0) and blur_samples turn focal blur on (render/focal_blur.h). POV-Ray's defaults.
 struct FocalBlur {
     double aperture = 0.0;
     int minSamples = 0;  // blur_samples [MIN,] MAX
     int maxSamples = 0;
-    glm::dvec3 focalPoint{0.0};
+    std::optional<glm::dvec3> focalPoint;
+    // From the location to the focal plane: to focal_point if given (before the camera's
+    // transformations), else the direction's length; 1 where that is 0.
+    double focalDistance = 1.0;
     double confidence = 0.9;
-    double variance = 1.0 / 128.0;
+    double variance = 1.0 / 10000.0;
 };
 
 // mesh_camera { rays_per_pixel distribution [max_distance] MESH... } [smooth].

@@ -35,6 +35,7 @@ add_executable(povtrace_unit_tests
   parametric_test.cpp
   area_light_jitter_test.cpp
   projected_light_test.cpp
+  focal_blur_test.cpp
 )
 target_link_libraries(povtrace_unit_tests PRIVATE povtrace_lexer povtrace_parser povtrace_geometry povtrace_render povtrace_texture povtrace_options
   povtrace_app GTest::gtest_main)
@@ -124,7 +125,7 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/reference)
 # per thread): scenes with reflection, refraction, area lights and filtered shadows, 1 against 3 threads.
 # tests/data/threads holds scenes that POV-Ray itself does not render the same twice (jitter), so
 # that they cannot be reference scenes.
-foreach(scene reflection_forms refraction_glass filtered_shadows lights_spot_fade)
+foreach(scene reflection_forms refraction_glass filtered_shadows lights_spot_fade camera_focal_blur)
   list(APPEND thread_scenes ${PROJECT_SOURCE_DIR}/scenes/${scene}.pov)
 endforeach()
 file(GLOB thread_only_scenes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/threads/*.pov)
