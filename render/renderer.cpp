@@ -85,7 +85,7 @@ private:
     // POV-Ray's pixel coordinates: an integer (x, y) is the centre of that pixel.
     Sample trace(double x, double y) const {
         if (const FocalBlurLens* lens = cameraRays_.lens()) {
-            const glm::dvec4 c = lens->pixel(x, y, [&](double sx, double sy, int number) -> std::optional<glm::dvec4> {
+            return lens->pixel(x, y, [&](double sx, double sy, int number) -> std::optional<glm::dvec4> {
                 const std::optional<Ray> ray = cameraRays_(sx, sy, settings_.width, settings_.height, number);
                 if (!ray) return std::nullopt;
                 const glm::dvec4 traced = tracer_.trace(*ray);
@@ -94,7 +94,6 @@ private:
                 // opaque black one; counting the background's transmit there samples it longer).
                 return glm::dvec4(traced.r, traced.g, traced.b, settings_.outputAlpha ? 1.0 - traced.a : 0.0);
             });
-            return c;
         }
         // The traced rays' colours and transparencies are averaged; none traced is transparent black.
         glm::dvec4 sum(0.0);
