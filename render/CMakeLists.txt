@@ -1,12 +1,16 @@
 add_library(povtrace_render STATIC
   appearance.cpp
+  area_light_jitter.cpp
   atmosphere.cpp
   camera_rays.cpp
+  chi_square.cpp
+  focal_blur.cpp
   finish_terms.cpp
   iridescence.cpp
   light_ray.cpp
   media.cpp
   object_index.cpp
+  projected_light.cpp
   tracer.cpp
   gamma.cpp
   jitter.cpp

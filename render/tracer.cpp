@@ -4,12 +4,14 @@
 #include "geometry/intersect.h"
 #include "geometry/per_thread.h"
 #include "geometry/statistics.h"
+#include "render/area_light_jitter.h"
 #include "render/atmosphere.h"
 #include "render/camera_rays.h"
 #include "render/finish_terms.h"
 #include "render/gamma.h"
 #include "render/iridescence.h"
 #include "render/light_ray.h"
+#include "render/projected_light.h"
 #include "texture/blend_search.h"
 #include "texture/image_lookup.h"
 #include "texture/normal_perturbation.h"
@@ -534,7 +536,7 @@ glm::dvec3 Tracer::lightContribution(std::size_t lightIndex, const Finish& finis
         if (finish.backsideDiffuse == 0.0) return glm::dvec3(0.0);
         backside = true;
     }
-    if (!light.shadowless) {
+    if (!light.shadowless || light.projectedThrough) {
         std::optional<glm::dvec3>& cached = lightCache[lightIndex];
         if (!cached) {
             cached = lightThroughShadows(light, toLight, point, color, state);
@@ -660,6 +662,15 @@ struct BlockerCache {
 // POV-Ray's TracePointLightShadowRay: from the surface towards the light, every object on the way
 // filters the light; an opaque one stops it.
 glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ray, glm::dvec3 color, Interiors interiors) const {
+    // The stretch next to the light where nothing can shadow it: the tolerance, or for a projected
+    // light all from the projecting object on.
+    double margin = kShadowTolerance;
+    if (light.projectedThrough) {
+        const std::optional<double> reach = projectedShadowReach(*light.projectedThrough, ray, distance);
+        if (!reach) return glm::dvec3(0.0);
+        if (light.shadowless) return color;
+        margin = std::max(margin, distance - *reach);
+    }
     BlockerCache& blockers = perThread<BlockerCache>();
     if (blockers.tracer != id_) blockers = {id_, std::vector<std::int64_t>(scene_.lights.size(), -1)};
     std::int64_t& blocker = blockers.byLight[std::size_t(&light - scene_.lights.data())];
@@ -676,7 +687,7 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     threadStatistics().countRay(RayKind::Shadow);
     if (blocker >= 0) {
         const auto found = povtrace::nearestHit(*drawn_[blocker].object, ray, kShadowTolerance, distance);
-        const bool blocks = found && found->distance < distance - kShadowTolerance &&
+        const bool blocks = found && found->distance < distance - margin &&
                             isBlack(filterAt({found->object, found->distance, found->normal, found->element, found->localPoint}));
         threadStatistics().countTest(Extra::ShadowCacheHit, blocks);
         if (blocks) return glm::dvec3(0.0);
@@ -688,7 +699,7 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
         // light black whatever lies before it, and the walk can stop there.
         NearestHit search{*this, ray, kShadowTolerance, {}, -1};
         bool blocked = false;
-        double nearest = distance - kShadowTolerance;
+        double nearest = distance - margin;
         const auto passes = [](const SceneObject& object) { return object.noShadow; };
         index_->forEachCandidate(ray, nearest, [&](std::uint32_t item, double& maxDistance) {
             const std::int64_t before = search.item;
@@ -748,7 +759,8 @@ glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point,
 }
 
 // POV-Ray's TraceAreaLightShadowRay: the corners of the light's grid first, each quarter subdivided
-// while the corners differ (or down to the adaptive level), averaging what reaches the point.
+// while the corners differ (or down to the adaptive level), averaging what reaches the point. A
+// jittered light moves each sample within its cell.
 glm::dvec3 Tracer::areaShadow(const LightSource& light, const glm::dvec3& point, const glm::dvec3& color,
                               const RayState& state) const {
     const AreaLight& area = light.area;
@@ -766,13 +778,15 @@ glm::dvec3 Tracer::areaShadow(const LightSource& light, const glm::dvec3& point,
         std::optional<glm::dvec3>& known = grid[std::size_t(u) * size2 + v];
         if (known) return *known;
         glm::dvec3 offset(0.0);
+        glm::dvec2 cell(u, v);
+        if (area.jitter) cell += areaLightJitter(point, std::size_t(&light - scene_.lights.data()), u, v);
         if (area.circular) {
-            double ju = double(u) / (size1 - 1) - 0.5 + 0.001, jv = double(v) / (size2 - 1) - 0.5 + 0.001;
+            double ju = cell.x / (size1 - 1) - 0.5 + 0.001, jv = cell.y / (size2 - 1) - 0.5 + 0.001;
             const double scale = std::max(std::fabs(ju), std::fabs(jv)) / std::sqrt(ju * ju + jv * jv);
             offset = axis1 * (ju * scale) + axis2 * (jv * scale);
         } else {
-            if (size1 > 1) offset += axis1 * (double(u) / (size1 - 1) - 0.5);
-            if (size2 > 1) offset += axis2 * (double(v) / (size2 - 1) - 0.5);
+            if (size1 > 1) offset += axis1 * (cell.x / (size1 - 1) - 0.5);
+            if (size2 > 1) offset += axis2 * (cell.y / (size2 - 1) - 0.5);
         }
         const LightRay toSample = lightRay(light, point, offset);
         known = pointShadow(light, toSample.distance, {point, toSample.direction}, color, state.interiors);
