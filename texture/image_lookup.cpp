@@ -167,6 +167,12 @@ std::string unevaluatedPart(const ImageMap& image) {
     return {};
 }
 
+LookupSettings dataLookup(const ImageMap& image, LookupSettings settings) {
+    if (image.gamma || image.srgb) settings.workingGamma = 1.0;
+    else settings.gammaHandling = false;
+    return settings;
+}
+
 std::optional<glm::dvec2> imagePosition(const ImageMap& image, const glm::dvec3& point) {
     const double width = image.picture->width, height = image.picture->height;
     // x runs across the picture, y up it: its bottom row sits at y = 0.

@@ -18,6 +18,10 @@ namespace povtrace {
 // Empty if the image can be looked up; otherwise what of it cannot.
 std::string unevaluatedPart(const ImageMap& image);
 
+// The settings to look up a picture read as data (image_pattern, bump_map) with: POV-Ray takes the
+// file's values as they are unless the scene names the file's gamma, and then decodes by it alone.
+LookupSettings dataLookup(const ImageMap& image, LookupSettings settings);
+
 // Where a point in the pattern's space falls on the picture, in pixels from its top-left corner,
 // wrapped onto it; nullopt outside a `once` image or where the projection has no value.
 std::optional<glm::dvec2> imagePosition(const ImageMap& image, const glm::dvec3& point);

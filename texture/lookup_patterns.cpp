@@ -115,14 +115,9 @@ double pigmentPattern(const Pattern& pattern, const glm::dvec3& p, const Pattern
 }
 
 // image_pattern { ... }: the picture's grey where it covers the point, 0 outside a `once` picture.
-// POV-Ray takes the file's values as they are unless the scene names the file's gamma: a pattern's
-// picture is data, not colour, and the file type's default curve does not apply to it.
+// A pattern's picture is data, not colour (dataLookup).
 double imagePattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup& lookup) {
-    LookupSettings settings = *lookup.settings;
-    const bool namedGamma = pattern.image.gamma || pattern.image.srgb;
-    if (namedGamma) settings.workingGamma = 1.0;
-    else settings.gammaHandling = false;
-    const std::optional<Color> color = imageColor(pattern.image, p, settings);
+    const std::optional<Color> color = imageColor(pattern.image, p, dataLookup(pattern.image, *lookup.settings));
     if (!color) return 0.0;
     return std::clamp(grey(*color), 0.0, 1.0);
 }
