@@ -197,6 +197,7 @@ private:
     void parseWarp(WarpChain& chain);
     void parseImageFile(ImageMap& image);
     void parseImageMapBlock(ImageMap& image, const Token& keyword, double* bumpSize);
+    void attachPaletteIndices(ImageMap& image);
     ColorMap parseColorMap();
     SlopeMap parseSlopeMap();
     PigmentMap parsePigmentMap(PatternKind owner = PatternKind::None);

@@ -7,6 +7,7 @@
 
 #include "image/image_io.h"
 #include "image/palette.h"
+#include "image/png_indices.h"
 #include "parser/array.h"
 #include "scene/texture_transform.h"
 #include "texture/normal_perturbation.h"
@@ -341,6 +342,7 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
         // bump_size inside the block sets the normal's amount.
         pattern.image = ImageMap{};
         parseImageMapBlock(pattern.image, token, normal ? &normal->amount : nullptr);
+        attachPaletteIndices(pattern.image);
         return 0;
     case Keyword::ImagePattern:
         pattern.kind = PatternKind::ImagePattern;
@@ -741,6 +743,19 @@ void Parser::parseImageFile(ImageMap& image) {
             return;
         }
     }
+}
+
+// A palette file's indices, kept with its picture for the lookups that read them.
+void Parser::attachPaletteIndices(ImageMap& image) {
+    if (!image.picture) return;
+    const std::filesystem::path path = tokens_.resolve(image.fileName);
+    const std::vector<PaletteEntry> palette = paletteOf(path);
+    if (palette.empty()) return;
+    // A PNG's stored indices, or else (GIF) the ones its colours tell.
+    std::optional<std::vector<std::uint8_t>> stored = pngPaletteIndices(path);
+    if (stored && stored->size() != image.picture->pixels.size()) stored.reset();
+    image.paletteIndices = std::make_shared<const std::vector<std::uint8_t>>(
+        stored ? std::move(*stored) : paletteIndices(*image.picture, palette));
 }
 
 // image_map { FILE [once] [interpolate N] [map_type N] [use_color|use_index] [filter all F|N, F]
@@ -1428,11 +1443,7 @@ Texture Parser::parseMaterialMap() {
     ImageMap& image = texture.pattern.image;
     parseImageFile(image);
     image.use = ImageMap::Use::Index;
-    if (image.picture) {
-        const std::vector<PaletteEntry> palette = paletteOf(tokens_.resolve(image.fileName));
-        if (!palette.empty())
-            image.paletteIndices = std::make_shared<const std::vector<std::uint8_t>>(paletteIndices(*image.picture, palette));
-    }
+    attachPaletteIndices(image);
     for (;;) {
         if (accept(Keyword::Once)) image.once = true;
         else if (accept(Keyword::Interpolate)) image.interpolate = int(parseFloat());

@@ -1,5 +1,6 @@
 // bump_map's heights against values worked out by hand: a picture is data (its file values, not
-// decoded by the file type's gamma).
+// decoded by the file type's gamma), and use_index takes a palette picture's stored indices.
+#include "texture/image_lookup.h"
 #include "texture/normal_perturbation.h"
 
 #include <gtest/gtest.h>
@@ -44,6 +45,32 @@ TEST(BumpMap, DecodesByTheGammaTheSceneNames) {
     const glm::dvec3 bump = glm::normalize(glm::cross(right - left, centre - left));
     const glm::dvec3 bent = perturbedNormal(normal, {0.5, 0.5, 0}, {0, 0, -1}, LookupSettings{});
     expectNear(bent, glm::normalize(glm::dvec3(bump.x, -bump.z, -bump.y)));
+}
+
+TEST(BumpMap, UseIndexTakesThePaletteIndicesAsHeights) {
+    // A flat grey picture whose palette indices rise by 3 per column: with bump size 0.1 the heights
+    // step by 0.3, so the triangle's normal is (-0.3, 1, 0).
+    Normal normal = bumpMapOfRamp("png", 0.0);
+    std::vector<std::uint8_t> indices(25);
+    for (int i = 0; i < 25; ++i) indices[i] = std::uint8_t(3 * (i % 5));
+    normal.pattern.image.paletteIndices = std::make_shared<const std::vector<std::uint8_t>>(indices);
+    normal.amount = 0.1;
+    expectNear(perturbedNormal(normal, {0.5, 0.5, 0}, {0, 0, -1}, LookupSettings{}), {0, 0, -1});  // use_color
+    normal.pattern.image.use = ImageMap::Use::Index;
+    expectNear(perturbedNormal(normal, {0.5, 0.5, 0}, {0, 0, -1}, LookupSettings{}),
+               glm::normalize(glm::dvec3(-0.3, 0, -1)));
+}
+
+TEST(BumpMap, InterpolatedIndicesAreCutToAnInteger) {
+    ImageMap image;
+    image.picture = std::make_shared<Image>(4, 2);
+    EXPECT_FALSE(imageIndexSample(image, 1.0, 0.5).has_value());  // no palette
+    image.paletteIndices = std::make_shared<const std::vector<std::uint8_t>>(std::vector<std::uint8_t>{10, 11, 12, 13, 14, 15, 16, 17});
+    EXPECT_EQ(imageIndexSample(image, 2.3, 1.7), 16);  // nearest: column 2 of the bottom row
+    // Bilinear at (1, 0.5), moved by half a pixel to (1.5, 1): half of pixel (1, 0) and half of (0, 0),
+    // 10.5, cut to 10.
+    image.interpolate = 2;
+    EXPECT_EQ(imageIndexSample(image, 1.0, 0.5), 10);
 }
 
 }  // namespace

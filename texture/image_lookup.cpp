@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace povtrace {
 
@@ -28,23 +29,22 @@ double fromFile(const ImageMap& image, double value, const LookupSettings& setti
     return settings.workingGamma == 1.0 ? linear : std::pow(linear, 1.0 / settings.workingGamma);
 }
 
-// One pixel, with coordinates wrapped onto the picture (or clamped to its edge for `once`).
-Color pixel(const ImageMap& image, double x, double y, const LookupSettings& settings) {
+// The pixel a position falls in, wrapped onto the picture (or clamped to its edge for `once`).
+std::pair<int, int> pixelAt(const ImageMap& image, double x, double y) {
     const Image& picture = *image.picture;
     const double width = picture.width, height = picture.height;
-    int ix, iy;
-    if (image.once) {
-        ix = x < 0.0 ? 0 : x >= width ? picture.width - 1 : int(x);
-        iy = y < 0.0 ? 0 : y >= height ? picture.height - 1 : int(y);
-    } else {
-        while (x < 0.0) x += width;
-        while (x >= width) x -= width;
-        while (y < 0.0) y += height;
-        while (y >= height) y -= height;
-        ix = int(x);
-        iy = int(y);
-    }
-    const glm::vec4& value = picture.at(ix, iy);
+    if (image.once)
+        return {x < 0.0 ? 0 : x >= width ? picture.width - 1 : int(x), y < 0.0 ? 0 : y >= height ? picture.height - 1 : int(y)};
+    while (x < 0.0) x += width;
+    while (x >= width) x -= width;
+    while (y < 0.0) y += height;
+    while (y >= height) y -= height;
+    return {int(x), int(y)};
+}
+
+Color pixel(const ImageMap& image, double x, double y, const LookupSettings& settings) {
+    const auto [ix, iy] = pixelAt(image, x, y);
+    const glm::vec4& value = image.picture->at(ix, iy);
     Color color;
     for (int i = 0; i < 3; ++i) color.rgb[i] = fromFile(image, value[i], settings);
     color.transmit = 1.0 - value.a + image.transmitAll.value_or(0.0);
@@ -84,28 +84,38 @@ void cubicWeights(double x, double weights[4]) {
     weights[3] = -0.5 * q * p * p;
 }
 
-Color sample(const ImageMap& image, double x, double y, const LookupSettings& settings) {
-    if (image.interpolate != 2 && image.interpolate != 3 && image.interpolate != 4)
-        return pixel(image, x, y, settings);
+// Calls visit(x, y, weight) for each pixel the interpolation blends at (x, y): the nearest alone, the
+// four around it (bilinear, normalised distance) or sixteen (bicubic).
+template <typename Visit>
+void blend(const ImageMap& image, double x, double y, Visit&& visit) {
+    if (image.interpolate != 2 && image.interpolate != 3 && image.interpolate != 4) {
+        visit(x, y, 1.0);
+        return;
+    }
     x += 0.5;
     y += 0.5;
     const int ix = int(x), iy = int(y);
-    Color sum{glm::dvec3(0.0)};
     if (image.interpolate == 3) {
         double wx[4], wy[4];
         cubicWeights(x, wx);
         cubicWeights(y, wy);
         for (int i = 0; i < 4; ++i)
-            for (int j = 0; j < 4; ++j)
-                accumulate(sum, pixel(image, ix + i - 2, iy + j - 2, settings), wx[i] * wy[j]);
-        return sum;
+            for (int j = 0; j < 4; ++j) visit(ix + i - 2, iy + j - 2, wx[i] * wy[j]);
+        return;
     }
     double weights[4];
     cornerWeights(image.interpolate, x, y, weights);
-    accumulate(sum, pixel(image, ix, iy, settings), weights[0]);
-    accumulate(sum, pixel(image, ix - 1, iy, settings), weights[1]);
-    accumulate(sum, pixel(image, ix, iy - 1, settings), weights[2]);
-    accumulate(sum, pixel(image, ix - 1, iy - 1, settings), weights[3]);
+    visit(ix, iy, weights[0]);
+    visit(ix - 1, iy, weights[1]);
+    visit(ix, iy - 1, weights[2]);
+    visit(ix - 1, iy - 1, weights[3]);
+}
+
+Color sample(const ImageMap& image, double x, double y, const LookupSettings& settings) {
+    if (image.interpolate != 2 && image.interpolate != 3 && image.interpolate != 4)
+        return pixel(image, x, y, settings);
+    Color sum{glm::dvec3(0.0)};
+    blend(image, x, y, [&](double px, double py, double weight) { accumulate(sum, pixel(image, px, py, settings), weight); });
     return sum;
 }
 
@@ -194,6 +204,17 @@ std::optional<glm::dvec2> imagePosition(const ImageMap& image, const glm::dvec3&
 
 Color imageSample(const ImageMap& image, double x, double y, const LookupSettings& settings) {
     return sample(image, x, y, settings);
+}
+
+std::optional<int> imageIndexSample(const ImageMap& image, double x, double y) {
+    if (!image.paletteIndices) return std::nullopt;
+    const int width = image.picture->width;
+    double sum = 0.0;
+    blend(image, x, y, [&](double px, double py, double weight) {
+        const auto [ix, iy] = pixelAt(image, px, py);
+        sum += weight * (*image.paletteIndices)[std::size_t(iy) * width + ix];
+    });
+    return int(sum);
 }
 
 int materialIndex(const ImageMap& image, const glm::dvec3& point) {

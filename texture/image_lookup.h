@@ -29,6 +29,10 @@ std::optional<glm::dvec2> imagePosition(const ImageMap& image, const glm::dvec3&
 // The picture's colour at a position imagePosition gives, interpolated as the image says.
 Color imageSample(const ImageMap& image, double x, double y, const LookupSettings& settings);
 
+// A palette picture's index at such a position, the indices interpolated as the image says and the
+// blend cut to an integer, as POV-Ray blends them; nullopt for a picture without a palette.
+std::optional<int> imageIndexSample(const ImageMap& image, double x, double y);
+
 // material_map's choice at a point in the pattern's space: the palette index of the pixel there, or
 // for other pictures its red byte; 0 off a `once` image.
 int materialIndex(const ImageMap& image, const glm::dvec3& point);

@@ -48,9 +48,10 @@ glm::dvec3 wrinkles(const glm::dvec3& p) {
     return sum;
 }
 
-// bump_map: the picture's grey levels as heights. The pixel at the point and the two diagonally below
-// it, one to each side, span a small triangle whose normal tilts the surface's, in a frame whose
-// second axis is the surface normal and whose first lies across it and the y axis.
+// bump_map: the picture's grey levels (or, with use_index, its palette indices) as heights. The pixel
+// at the point and the two diagonally below it, one to each side, span a small triangle whose normal
+// tilts the surface's, in a frame whose second axis is the surface normal and whose first lies across
+// it and the y axis.
 glm::dvec3 bumpMapped(const Normal& normal, const glm::dvec3& local, const glm::dvec3& n, const LookupSettings& scene) {
     const ImageMap& image = normal.pattern.image;
     const LookupSettings settings = dataLookup(image, scene);  // heights are data, not colour
@@ -59,7 +60,10 @@ glm::dvec3 bumpMapped(const Normal& normal, const glm::dvec3& local, const glm::
     if (!at) return n;
     const double width = image.picture->width, height = image.picture->height;
     const auto wrapped = [](double v, double size) { return v < 0.0 ? v + size : v >= size ? v - size : v; };
+    // use_index: a palette picture gives its indices as heights (0 to 255).
+    const bool byIndex = image.use == ImageMap::Use::Index && image.paletteIndices;
     const auto elevation = [&](double x, double y) {
+        if (byIndex) return normal.amount * *imageIndexSample(image, x, y);
         const Color c = imageSample(image, x, y, settings);
         return normal.amount * (0.297 * c.rgb.r + 0.589 * c.rgb.g + 0.114 * c.rgb.b);
     };
