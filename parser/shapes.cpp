@@ -28,6 +28,12 @@ namespace {
 // POV-Ray's EPSILON, below which it calls a length zero.
 constexpr double kEpsilon = 1e-10;
 
+// POV-Ray keeps a smooth triangle's corner normals as unit vectors, so that each counts alike in the
+// blend across the triangle; a zero normal stays zero (mesh2 replaces it, see parseMesh2).
+constexpr double kZeroNormal = 1e-10;  // POV-Ray's EPSILON: below it on every axis a mesh2 normal is zero
+
+glm::dvec3 unitCornerNormal(const glm::dvec3& n) { return glm::dot(n, n) > 0.0 ? glm::normalize(n) : n; }
+
 bool degenerateTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
     const glm::dvec3 normal = glm::cross(b - a, c - a);
     return std::abs(normal.x) < kEpsilon && std::abs(normal.y) < kEpsilon && std::abs(normal.z) < kEpsilon;
@@ -219,7 +225,7 @@ Shape Parser::parseSmoothTriangle() {
     for (int i = 0; i < 3; ++i) {
         triangle.corners[i] = parseVector();
         acceptComma();
-        triangle.normals[i] = parseVector();
+        triangle.normals[i] = unitCornerNormal(parseVector());
         if (i < 2) acceptComma();
     }
     const auto& c = triangle.corners;
@@ -817,7 +823,7 @@ void Parser::parseMeshTriangle(MeshData& data, bool smooth) {
         data.vertices.push_back(corners[i]);
         if (smooth) {
             triangle.normals[i] = int(data.normals.size());
-            data.normals.push_back(normals[i]);
+            data.normals.push_back(unitCornerNormal(normals[i]));
         }
     }
     if (accept(Keyword::UvVectors)) {
@@ -881,7 +887,17 @@ Shape Parser::parseMesh2() {
     };
     if (!readList(Keyword::VertexVectors, [&](int) { data->vertices.push_back(parseVector()); }))
         unexpected(peek(), "'vertex_vectors'");
-    readList(Keyword::NormalVectors, [&](int) { data->normals.push_back(parseVector()); });
+    bool warnedZeroNormal = false;
+    readList(Keyword::NormalVectors, [&](int) {
+        const Token at = peek();
+        glm::dvec3 n = parseVector();
+        if (std::abs(n.x) < kZeroNormal && std::abs(n.y) < kZeroNormal && std::abs(n.z) < kZeroNormal) {
+            if (!warnedZeroNormal) warn(at.location, "Normal vector in mesh2 cannot be zero - changing it to <1,0,0>.");
+            warnedZeroNormal = true;
+            n.x = 1.0;
+        }
+        data->normals.push_back(unitCornerNormal(n));
+    });
     readList(Keyword::UvVectors, [&](int) { data->uvs.push_back(parseUvVector()); });
     readList(Keyword::TextureList, [&](int) {
         Texture texture = defaultTexture_;

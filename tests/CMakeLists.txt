@@ -19,6 +19,7 @@ add_executable(povtrace_unit_tests
   normal_perturbation_test.cpp
   bump_map_test.cpp
   png_indices_test.cpp
+  smooth_triangle_normals_test.cpp
   surface_uv_test.cpp
   atmosphere_test.cpp
   camera_rays_test.cpp
