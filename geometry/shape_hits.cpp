@@ -25,6 +25,18 @@
 
 namespace povtrace {
 
+bool cornerNormalsAgree(const SmoothTriangle& tri) {
+    const auto& c = tri.corners;
+    const glm::dvec3 face = glm::cross(c[0] - c[1], c[2] - c[1]);
+    int front = 0, back = 0;
+    for (const glm::dvec3& n : tri.normals) {
+        const double side = glm::dot(face, n);
+        front += side > 0.0;
+        back += side < 0.0;
+    }
+    return front == 3 || back == 3;
+}
+
 namespace {
 
 // POV-Ray's EPSILON: below it a direction component or determinant counts as zero.
@@ -223,7 +235,7 @@ void smoothTriangleHits(const SmoothTriangle& tri, const Ray& ray, double lo, do
     const auto& c = tri.corners;
     const auto& n = tri.normals;
     double t, u, v;
-    if (!triangleHit(c[0], c[1], c[2], ray, t, u, v)) return;
+    if (!cornerNormalsAgree(tri) || !triangleHit(c[0], c[1], c[2], ray, t, u, v)) return;
     glm::dvec3 normal = (1 - u - v) * n[0] + u * n[1] + v * n[2];
     if (glm::dot(normal, normal) == 0) normal = triangleNormal(c[0], c[1], c[2]);
     add(hits, t, normal, lo, hi);

@@ -21,6 +21,10 @@ struct LocalHit {
 // The kd-tree over a mesh's triangles, for MeshData::triangleTree (null for a few triangles).
 std::shared_ptr<const KdTree> buildTriangleTree(const MeshData& mesh);
 
+// POV-Ray takes a smooth triangle as degenerate, and never hits it, unless its three corner normals
+// all lie strictly on one side of its face.
+bool cornerNormalsAgree(const SmoothTriangle& triangle);
+
 // Whether the shape has a surface of its own to hit: every primitive except an isosurface or
 // parametric whose function cannot be evaluated yet; not CSG, which intersect.h handles.
 bool hasSurface(const Shape& shape);

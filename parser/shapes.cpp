@@ -229,7 +229,8 @@ Shape Parser::parseSmoothTriangle() {
         if (i < 2) acceptComma();
     }
     const auto& c = triangle.corners;
-    if (degenerateTriangle(c[0], c[1], c[2])) warn(keyword.location, "Degenerate triangle. Please remove.");
+    if (degenerateTriangle(c[0], c[1], c[2]) || !cornerNormalsAgree(triangle))
+        warn(keyword.location, "Degenerate triangle. Please remove.");
     return triangle;
 }
 

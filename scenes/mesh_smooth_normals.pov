@@ -1,5 +1,6 @@
 // Smooth triangles whose corner normals are of different lengths: POV-Ray blends them as unit
-// vectors (a mesh2 octahedron-like cap with <-1,-1,-1> beside -x, a mesh and a lone smooth_triangle).
+// vectors (a mesh2 octahedron-like cap with <-1,-1,-1> beside -x, a mesh and a lone smooth_triangle);
+// a lone smooth_triangle whose corner normals disagree about its side is degenerate.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 2, -6> look_at <0, 0, 0> }
@@ -26,3 +27,7 @@ smooth_triangle { <-1, -2, 0>, <-0.5, 2, -3>, <1, -2, 0>, <0.1, 0.2, -0.3>, <0, 
   translate <0, 0.4, -0.5>
 }
 plane { y, -2.2 pigment { rgb 0.6 } }
+// Degenerate: its corner normals lie on both sides of its face, so POV-Ray never hits it.
+smooth_triangle { <1.5, -2, -1>, <0, -4, -1>, <3, -2, -1>, <1, 1, -1>, <2, -1, -2>, <-0.1, 0, -0.1>
+  pigment { rgb <1, 0.3, 0.3> }
+}

@@ -1,5 +1,7 @@
 // Smooth triangles' corner normals as POV-Ray keeps them: unit vectors (so a long normal does not
-// outweigh a short one in the blend across the triangle), and a zero mesh2 normal made <1, 0, 0>.
+// outweigh a short one in the blend across the triangle), and a zero mesh2 normal made <1, 0, 0>;
+// a lone smooth triangle whose normals disagree about its side is degenerate.
+#include "geometry/shape_hits.h"
 #include "lexer/source.h"
 #include "parser/parser.h"
 
@@ -54,6 +56,21 @@ TEST(SmoothTriangleNormals, Mesh2NormalsAreUnitAndNeverZero) {
     expectNear(data.normals[0], glm::dvec3(-kThird));
     expectNear(data.normals[1], {0, 0, -1});
     expectNear(data.normals[2], {1, 0, 0});
+}
+
+TEST(SmoothTriangleNormals, CornerNormalsOnBothSidesOfTheFaceMakeItDegenerate) {
+    // The face of (0,0,0), (1,0,0), (0,1,0) faces along z (either sign: only agreement counts).
+    SmoothTriangle triangle;
+    triangle.corners = {glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)};
+    triangle.normals = {glm::dvec3(0, 0, -1), glm::dvec3(0.5, 0, -1), glm::dvec3(0, 0.5, -1)};
+    EXPECT_TRUE(cornerNormalsAgree(triangle));
+    triangle.normals[2] = {0, 1, 0.1};  // across the face
+    EXPECT_FALSE(cornerNormalsAgree(triangle));
+    triangle.normals[2] = {0, 1, 0};  // in the face's plane: on neither side
+    EXPECT_FALSE(cornerNormalsAgree(triangle));
+    std::vector<LocalHit> hits;
+    shapeHits(triangle, Ray{{0.2, 0.2, -1}, {0, 0, 1}}, 1e-6, 1e9, hits);
+    EXPECT_TRUE(hits.empty());
 }
 
 }  // namespace
