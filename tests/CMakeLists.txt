@@ -18,6 +18,9 @@ add_executable(povtrace_unit_tests
   finish_terms_test.cpp
   pattern_test.cpp
   normal_perturbation_test.cpp
+  bump_map_test.cpp
+  png_indices_test.cpp
+  smooth_triangle_normals_test.cpp
   surface_uv_test.cpp
   atmosphere_test.cpp
   camera_rays_test.cpp
