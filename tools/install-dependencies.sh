@@ -8,6 +8,7 @@ packages=(
   libglm-dev                             # vector and matrix math
   libopenimageio-dev                     # every image read or written
   libtbb-dev                             # the render's work queue across all cores
+  zlib1g-dev                             # inflating a palette PNG's indices (image/png_indices)
   libgtest-dev                           # unit tests
   povray povray-includes                 # the reference renderer and the standard include library
   povray-examples                        # the conformance corpus (tools/conformance/run)
