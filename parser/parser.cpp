@@ -640,9 +640,15 @@ void Parser::parseGlobalSettings() {
         case Keyword::MaxTraceLevel: globals.maxTraceLevel = int(parseFloat()); break;
         case Keyword::AdcBailout: globals.adcBailout = parseFloat(); break;
         case Keyword::NoiseGenerator: globals.noiseGenerator = int(parseFloat()); break;
-        case Keyword::MaxIntersections:
         case Keyword::NumberOfWaves:
+            globals.numberOfWaves = int(parseFloat());
+            if (globals.numberOfWaves <= 0) {
+                warn(token.location, "number_of_waves must be greater than 0; changed to 1");
+                globals.numberOfWaves = 1;
+            }
+            break;
         case Keyword::IridWavelength: globals.iridWavelength = parseColor().rgb; break;
+        case Keyword::MaxIntersections:
         case Keyword::MmPerUnit:
             parseExpression();  // settings that do not change POV-Ray 3.7's picture, or not yet
             break;

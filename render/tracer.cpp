@@ -146,6 +146,10 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
     lookup_.gammaHandling = gamma.enabled;
     lookup_.workingGamma = gamma.workingGamma;
     lookup_.noiseGenerator = scene.globals.noiseGenerator.value_or(scene.languageVersion < 3.5 ? 1 : 2);
+    if (scene.globals.numberOfWaves != kDefaultWaveCount) {
+        waves_ = std::make_unique<const WaveSources>(makeWaveSources(scene.globals.numberOfWaves));
+        lookup_.waves = waves_.get();
+    }
 }
 
 Tracer::WeightedTextures Tracer::texturesAt(const Hit& hit, const glm::dvec3& point, bool fromInside) const {

@@ -13,6 +13,7 @@
 #include "render/object_index.h"
 #include "scene/scene.h"
 #include "texture/lookup_settings.h"
+#include "texture/wave_sources.h"
 #include "texture/surface_point.h"
 
 #include <glm/vec4.hpp>
@@ -170,6 +171,7 @@ private:
     std::uint64_t id_ = 0;                // tells this tracer's per-thread caches from another's
     LookupSettings lookup_;  // the scene's gamma, for looking images up
     std::vector<const Media*> atmosphere_;  // the scene's media, those outside any object
+    std::unique_ptr<const WaveSources> waves_;  // lookup_.waves, where the scene asks for other than ten
     std::unordered_set<const Interior*> solidInteriors_;  // those of objects not declared hollow
     Interiors cameraInteriors_;  // containing(camera location), shared by the rays of a perspective camera
     // Where camera rays start (a point, or an orthographic camera's rectangle with a margin) and the

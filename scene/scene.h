@@ -63,6 +63,7 @@ struct GlobalSettings {
     // irid_wavelength: the wavelengths iridescence uses for red, green and blue, in micrometres.
     // POV-Ray 3.7 starts from the dominant ones (700, 520, 480 nm), not its documented 0.25, 0.18, 0.14.
     glm::dvec3 iridWavelength{0.70, 0.52, 0.48};
+    int numberOfWaves = 10;  // the sources of the ripples and waves patterns
 };
 
 struct Scene {

@@ -21,6 +21,7 @@ add_executable(povtrace_unit_tests
   bump_map_test.cpp
   png_indices_test.cpp
   smooth_triangle_normals_test.cpp
+  wave_sources_test.cpp
   surface_uv_test.cpp
   atmosphere_test.cpp
   camera_rays_test.cpp

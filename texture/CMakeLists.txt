@@ -19,6 +19,7 @@ add_library(povtrace_texture STATIC
   texture_functions.cpp
   tiling_pattern.cpp
   warps.cpp
+  wave_sources.cpp
   wave_patterns.cpp
 )
 target_include_directories(povtrace_texture PUBLIC ${PROJECT_SOURCE_DIR})
