@@ -9,6 +9,7 @@ add_library(povtrace_texture STATIC
   lookup_patterns.cpp
   noise_patterns.cpp
   normal_perturbation.cpp
+  pattern_bumps.cpp
   pattern_random.cpp
   pattern_value.cpp
   penrose_tiling.cpp

@@ -3,6 +3,7 @@
 #include "scene/noise.h"
 #include "texture/blend_search.h"
 #include "texture/image_lookup.h"
+#include "texture/pattern_bumps.h"
 #include "texture/pattern_value.h"
 
 #include <glm/geometric.hpp>
@@ -23,8 +24,11 @@ constexpr glm::dvec3 kPyramid[4] = {{0.942809041, -0.333333333, 0.0},
                                     {0.0, 1.0, 0.0}};
 
 bool hasOwnNormalFunction(PatternKind kind) {
-    return kind == PatternKind::Bumps || kind == PatternKind::Dents || kind == PatternKind::Wrinkles ||
-           kind == PatternKind::BumpMap;
+    switch (kind) {
+    case PatternKind::Bumps: case PatternKind::Dents: case PatternKind::Wrinkles: case PatternKind::BumpMap:
+    case PatternKind::Ripples: case PatternKind::Waves: case PatternKind::Quilted: return true;
+    default: return false;
+    }
 }
 
 double hermiteCubic(double t, const glm::dvec2& a, const glm::dvec2& b) {
@@ -95,6 +99,9 @@ glm::dvec3 bend(const Normal& normal, const glm::dvec3& local, glm::dvec3 n, con
     }
     case PatternKind::Wrinkles: return n + normal.amount * wrinkles(local);
     case PatternKind::BumpMap: return bumpMapped(normal, local, n, settings);
+    case PatternKind::Ripples: return n + ripplesBump(pattern, normal.amount, local, waveSourcesOf(settings));
+    case PatternKind::Waves: return n + wavesBump(pattern, normal.amount, local, waveSourcesOf(settings));
+    case PatternKind::Quilted: return n + quiltedBump(pattern, normal.amount, local);
     default: break;
     }
     const double amount = normal.amount * -5.0 * (0.02 / normal.accuracy);

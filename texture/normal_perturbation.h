@@ -1,6 +1,7 @@
 #pragma once
 // How a normal { } block bends a surface's normal, as POV-Ray 3.7's Perturb_Normal does: bumps,
-// dents and wrinkles push it along vector noise; any other pattern tilts it by the pattern's slope,
+// dents and wrinkles push it along vector noise, ripples, waves and quilted by formulas of their own
+// (texture/pattern_bumps.h); any other pattern tilts it by the pattern's slope,
 // sampled at four points of a small tetrahedron around the hit (`accuracy` apart); a normal_map
 // blends the normals of its entries. The normal is carried into the pattern's space and back.
 

@@ -39,6 +39,9 @@ double onionPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
 double radialPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
 double leopardPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
 double quiltedPattern(const Pattern&, const glm::dvec3&, const PatternLookup&);
+// The Bezier curve from 0 to 1 with control values c0 and c1, scaled by 1/sqrt(3/4): how far quilted
+// shortens a point's offset from its cube's centre, for its pattern and its normal alike.
+double quiltCubic(double t, double c0, double c1);
 
 // noise_patterns.cpp: solid noise and turbulence.
 double noisePattern(const Pattern&, const glm::dvec3&, const PatternLookup&);  // bozo, spotted, bumps

@@ -23,14 +23,13 @@ double fallOff(double distance) {
 
 double length(const glm::dvec3& p) { return std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z); }
 
-// The Bezier curve from 0 to 1 with control values c0 and c1, scaled by 1/sqrt(3/4).
+}  // namespace
+
 double quiltCubic(double t, double c0, double c1) {
     const double it = 1.0 - t;
     const double tSquared = t * t;
     return (t * tSquared + 3.0 * t * (it * it) * c0 + 3.0 * tSquared * it * c1) * 1.154700538;
 }
-
-}  // namespace
 
 double gradientPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup&) {
     const glm::dvec3& d = pattern.gradient;
