@@ -1,6 +1,7 @@
 // Normal perturbation against values worked out by hand from POV-Ray 3.7's Perturb_Normal.
 
 #include "texture/normal_perturbation.h"
+#include "texture/pattern_value.h"
 
 #include <gtest/gtest.h>
 
@@ -71,6 +72,28 @@ TEST(NormalPerturbation, ScaledPatternsScaleTheirSlopes) {
     const glm::dvec3 expected = glm::normalize(glm::dvec3(-0.5 * 5.0 * 0.02 * 4.0 / 3.0 / 2.0, 0, -1));
     EXPECT_NEAR(bent.x, expected.x, 1e-7);
     EXPECT_NEAR(bent.z, expected.z, 1e-7);
+}
+
+TEST(NormalPerturbation, SlopesAreSampledWithTheScenesNoiseGenerator) {
+    // bozo's slope sampled at the four corners of POV-Ray's tetrahedron, 0.02 apart, each height
+    // times -5 * bump size; the noise is the scene's generator 3, not the default 2.
+    Normal normal;
+    normal.pattern = makePattern(PatternKind::Bozo);
+    normal.amount = 1.0;
+    LookupSettings settings;
+    settings.noiseGenerator = 3;
+    const glm::dvec3 corners[4] = {{0.942809041, -0.333333333, 0.0},
+                                   {-0.471404521, -0.333333333, 0.816496581},
+                                   {-0.471404521, -0.333333333, -0.816496581},
+                                   {0.0, 1.0, 0.0}};
+    const glm::dvec3 at(0.3, 0.45, 0.7);
+    glm::dvec3 expected(0, 0, -1);
+    for (const glm::dvec3& corner : corners) expected += (patternValue(normal.pattern, at + 0.02 * corner, settings) * -5.0) * corner;
+    expected = glm::normalize(expected);
+    const glm::dvec3 bent = perturbedNormal(normal, at, {0, 0, -1}, settings);
+    EXPECT_NEAR(bent.x, expected.x, 1e-12);
+    EXPECT_NEAR(bent.y, expected.y, 1e-12);
+    EXPECT_NEAR(bent.z, expected.z, 1e-12);
 }
 
 }  // namespace

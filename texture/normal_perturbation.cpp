@@ -107,7 +107,7 @@ glm::dvec3 bend(const Normal& normal, const glm::dvec3& local, glm::dvec3 n, con
     const double amount = normal.amount * -5.0 * (0.02 / normal.accuracy);
     const SlopeMap* slopes = std::get_if<SlopeMap>(&normal.map);
     for (const glm::dvec3& corner : kPyramid) {
-        const double height = slopeMapped(patternValue(pattern, local + normal.accuracy * corner), slopes);
+        const double height = slopeMapped(patternValue(pattern, local + normal.accuracy * corner, settings), slopes);
         n += (height * amount) * corner;
     }
     return n;
@@ -159,7 +159,7 @@ glm::dvec3 perturbedNormal(const Normal& normal, const glm::dvec3& point, const 
     }
     const glm::dvec3 local = patternPoint(pattern, point);
     if (map && !map->entries.empty()) {
-        const double value = patternValue(pattern, local);
+        const double value = patternValue(pattern, local, settings);
         const auto neighbours = blendNeighbours(map->entries, value);
         const glm::dvec3 warped = intoPatternSpace(pattern, surfaceNormal);
         auto entryNormal = [&](std::size_t i) {
