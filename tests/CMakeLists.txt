@@ -23,6 +23,7 @@ add_executable(povtrace_unit_tests
   smooth_triangle_normals_test.cpp
   wave_sources_test.cpp
   pattern_bumps_test.cpp
+  average_normal_test.cpp
   surface_uv_test.cpp
   atmosphere_test.cpp
   camera_rays_test.cpp

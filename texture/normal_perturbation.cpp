@@ -158,6 +158,21 @@ glm::dvec3 perturbedNormal(const Normal& normal, const glm::dvec3& point, const 
         return outOfPatternSpace(pattern, perturbedNormal(*map->entries[0].item, uvPoint(*surface), warped, settings, surface));
     }
     const glm::dvec3 local = patternPoint(pattern, point);
+    if (pattern.kind == PatternKind::Average) {
+        // The weighted mean of what each entry makes of the normal. POV-Ray keeps the weights and
+        // their total in single precision.
+        const glm::dvec3 warped = intoPatternSpace(pattern, surfaceNormal);
+        if (!map || map->entries.empty()) return outOfPatternSpace(pattern, warped);
+        glm::dvec3 sum(0.0);
+        float total = 0.0f;
+        for (const auto& entry : map->entries) {
+            const float weight = float(entry.value);
+            const glm::dvec3 bent = entry.item ? perturbedNormal(*entry.item, local, warped, settings, surface) : warped;
+            sum += double(weight) * bent;
+            total += weight;
+        }
+        return outOfPatternSpace(pattern, sum / double(total));
+    }
     if (map && !map->entries.empty()) {
         const double value = patternValue(pattern, local, settings);
         const auto neighbours = blendNeighbours(map->entries, value);
