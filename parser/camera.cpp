@@ -37,7 +37,7 @@ bool isFlat(Projection projection) {
 }  // namespace
 
 void Parser::parseCamera() {
-    take();
+    const SourceLocation start = take().location;
     expect(TokenKind::LeftBrace, "after 'camera'");
     Camera& camera = scene_.camera;
     // A declared camera is taken as it is: POV-Ray 3.7 lets only transformations follow its name.
@@ -101,7 +101,14 @@ void Parser::parseCamera() {
         }
         case Keyword::FocalPoint: camera.blur.focalPoint = parseVector(); break;
         case Keyword::Bokeh: skipBlock(token); break;
-        case Keyword::Normal: camera.hasNormal = true; skipBlock(token); break;
+        case Keyword::Normal: {
+            expect(TokenKind::LeftBrace, "after 'normal'");
+            Normal normal;
+            parseNormalBody(normal);
+            expect(TokenKind::RightBrace, "to close the normal");
+            camera.normal = std::move(normal);
+            break;
+        }
         case Keyword::Location: camera.location = parseVector(); break;
         case Keyword::LookAt: lookAt = parseVector(); break;
         case Keyword::Right: camera.right = parseVector(); hadRight = true; break;
@@ -171,6 +178,10 @@ void Parser::parseCamera() {
         blur.focalDistance = blur.focalPoint ? glm::length(*blur.focalPoint - camera.location) : glm::length(camera.direction);
         if (blur.focalDistance == 0.0) blur.focalDistance = 1.0;
     }
+    // POV-Ray looks the camera's normal up where each projection's own arithmetic leaves its screen
+    // coordinates; only the perspective and orthographic ones are followed so far.
+    if (camera.normal && camera.projection != Projection::Perspective && camera.projection != Projection::Orthographic)
+        notRendered(start, "a normal on this camera projection");
     // Transformations move the finished camera, whatever their place among the items.
     camera.location = transform.point(camera.location);
     camera.direction = transform.direction(camera.direction);

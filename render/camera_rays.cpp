@@ -1,6 +1,7 @@
 #include "render/camera_rays.h"
 
 #include "scene/scene.h"
+#include "texture/normal_perturbation.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -53,6 +54,10 @@ Frame frameOf(const Camera& camera) {
 }
 
 // The viewing angle: 90 degrees unless the scene gives one.
+bool bendsByScreenPosition(Projection projection) {
+    return projection == Projection::Perspective || projection == Projection::Orthographic;
+}
+
 double viewingAngle(const Camera& camera) { return camera.angle > 0 ? camera.angle : 90.0; }
 
 // A point (u, v) of the unit disc as a direction `polar` radians off the axis, at the disc's angle.
@@ -137,6 +142,7 @@ int faceCount(const SceneObject& object) { return int(std::get<Mesh>(object.shap
 
 CameraRays::CameraRays(const Camera& camera) : camera_(camera) {
     if (FocalBlurLens::enabled(camera)) lens_.emplace(camera);
+CameraRays::CameraRays(const Camera& camera, const LookupSettings& lookup) : camera_(camera), lookup_(lookup) {
     if (camera.projection != Projection::MeshCamera) return;
     const MeshCameraSetup& setup = camera.mesh;
     if (setup.distribution <= 1) raysPerSample_ = setup.raysPerPixel;
@@ -183,6 +189,12 @@ std::optional<Ray> CameraRays::operator()(double x, double y, int width, int hei
     }
     if (ray && lens_) return lens_->deflect(*ray, x + 0.5, y - 0.5, number);
     if (ray) ray->direction = glm::normalize(ray->direction);
+    if (!ray) return ray;
+    ray->direction = glm::normalize(ray->direction);
+    // POV-Ray bends the direction by the normal at the screen position the projection last worked
+    // with; for the perspective and orthographic ones that is (sx, sy).
+    if (camera_.normal && bendsByScreenPosition(camera_.projection))
+        ray->direction = perturbedNormal(*camera_.normal, {sx, sy, 0.0}, ray->direction, lookup_);
     return ray;
 }
 

@@ -5,6 +5,7 @@
 #include "geometry/ray.h"
 #include "render/focal_blur.h"
 #include "scene/camera.h"
+#include "texture/lookup_settings.h"
 
 #include <array>
 #include <optional>
@@ -14,7 +15,8 @@ namespace povtrace {
 
 class CameraRays {
 public:
-    explicit CameraRays(const Camera& camera);
+    // `lookup`: the scene's settings, for the patterns of the camera's normal.
+    explicit CameraRays(const Camera& camera, const LookupSettings& lookup = {});
 
     // How many rays each sample traces and averages: a mesh camera's rays per pixel, else one.
     int raysPerSample() const { return raysPerSample_; }
@@ -39,6 +41,7 @@ private:
     std::optional<Ray> uvRay(double u, double v) const;
 
     const Camera& camera_;
+    LookupSettings lookup_;
     int raysPerSample_ = 1;
     std::optional<FocalBlurLens> lens_;
     // Mesh camera: the faces before each mesh (a running count), and for distribution 3 the faces

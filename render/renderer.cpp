@@ -68,7 +68,7 @@ private:
 class BlockRenderer {
 public:
     BlockRenderer(const Scene& scene, const RenderSettings& settings, GammaPolicy gamma)
-        : scene_(scene), tracer_(scene, settings.outputAlpha), cameraRays_(scene.camera), settings_(settings),
+        : scene_(scene), tracer_(scene, settings.outputAlpha), cameraRays_(scene.camera, tracer_.lookupSettings()), settings_(settings),
           gamma_(gamma) {}
 
     // Renders `block` into `out` (working-space samples, one per pixel of the picture).

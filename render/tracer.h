@@ -34,6 +34,9 @@ public:
     // `alphaBackground`: the picture has an alpha channel (+UA), so the background's transmit shows.
     explicit Tracer(const Scene& scene, bool alphaBackground = false);
 
+    // The scene's gamma, noise generator and wave sources, for looking textures up.
+    const LookupSettings& lookupSettings() const { return lookup_; }
+
     // RGB in working space and alpha (1 where a surface was hit or the background is opaque).
     glm::dvec4 trace(const Ray& ray) const;
 

@@ -2,6 +2,8 @@
 // The camera as POV-Ray 3.7 leaves it after parsing: a location and three spanning vectors.
 // A primary ray leaves `location` along direction + x*right + y*up for x, y in [-0.5, 0.5].
 
+#include "scene/normal.h"
+
 #include <glm/vec3.hpp>
 
 #include <memory>
@@ -60,7 +62,9 @@ struct Camera {
     double verticalAngle = 0.0;  // spherical: 0 means half the horizontal angle
     FocalBlur blur;
     MeshCameraSetup mesh;
-    bool hasNormal = false;  // a normal { } perturbing the rays
+    // normal { }: bends each ray's direction as a surface normal would be bent, the pattern looked up
+    // at the ray's screen position (x, y from -0.5 to 0.5, z 0).
+    std::optional<Normal> normal;
 };
 
 }  // namespace povtrace

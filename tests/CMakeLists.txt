@@ -24,6 +24,7 @@ add_executable(povtrace_unit_tests
   wave_sources_test.cpp
   pattern_bumps_test.cpp
   average_normal_test.cpp
+  camera_normal_test.cpp
   surface_uv_test.cpp
   atmosphere_test.cpp
   camera_rays_test.cpp
