@@ -53,11 +53,12 @@ Frame frameOf(const Camera& camera) {
     return f;
 }
 
-// The viewing angle: 90 degrees unless the scene gives one.
+// The projections whose rays a camera normal bends (at their screen position).
 bool bendsByScreenPosition(Projection projection) {
     return projection == Projection::Perspective || projection == Projection::Orthographic;
 }
 
+// The viewing angle: 90 degrees unless the scene gives one.
 double viewingAngle(const Camera& camera) { return camera.angle > 0 ? camera.angle : 90.0; }
 
 // A point (u, v) of the unit disc as a direction `polar` radians off the axis, at the disc's angle.
@@ -140,9 +141,8 @@ int faceCount(const SceneObject& object) { return int(std::get<Mesh>(object.shap
 
 }  // namespace
 
-CameraRays::CameraRays(const Camera& camera) : camera_(camera) {
-    if (FocalBlurLens::enabled(camera)) lens_.emplace(camera);
 CameraRays::CameraRays(const Camera& camera, const LookupSettings& lookup) : camera_(camera), lookup_(lookup) {
+    if (FocalBlurLens::enabled(camera)) lens_.emplace(camera);
     if (camera.projection != Projection::MeshCamera) return;
     const MeshCameraSetup& setup = camera.mesh;
     if (setup.distribution <= 1) raysPerSample_ = setup.raysPerPixel;
@@ -187,14 +187,14 @@ std::optional<Ray> CameraRays::operator()(double x, double y, int width, int hei
     case Projection::Spherical: ray = spherical(camera_, f, sx, sy); break;
     default: ray = Ray{f.location, f.direction + sx * f.right + sy * f.up}; break;
     }
-    if (ray && lens_) return lens_->deflect(*ray, x + 0.5, y - 0.5, number);
-    if (ray) ray->direction = glm::normalize(ray->direction);
     if (!ray) return ray;
-    ray->direction = glm::normalize(ray->direction);
     // POV-Ray bends the direction by the normal at the screen position the projection last worked
-    // with; for the perspective and orthographic ones that is (sx, sy).
+    // with; for the perspective and orthographic ones that is (sx, sy). Focal blur then starts from
+    // the bent ray.
     if (camera_.normal && bendsByScreenPosition(camera_.projection))
-        ray->direction = perturbedNormal(*camera_.normal, {sx, sy, 0.0}, ray->direction, lookup_);
+        ray->direction = perturbedNormal(*camera_.normal, {sx, sy, 0.0}, glm::normalize(ray->direction), lookup_);
+    if (lens_) return lens_->deflect(*ray, x + 0.5, y - 0.5, number);
+    ray->direction = glm::normalize(ray->direction);
     return ray;
 }
 
