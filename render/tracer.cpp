@@ -52,11 +52,29 @@ std::vector<const Texture*> layersTopFirst(const Texture& texture) {
 }
 
 // The two textures of a patterned texture's map around the pattern's value at `point`, and the
-// weight of the first; sets `local` to the point in the pattern's space, where the entries are looked up.
+// weight of the first, or, for average, all of the map's textures by their weights; sets `local` to
+// the point in the pattern's space, where the entries are looked up.
 struct TextureBlend {
     const Texture* previous = nullptr;
     const Texture* current = nullptr;
     double currentWeight = 1.0;
+    const TextureMap* averaged = nullptr;
+
+    bool empty() const { return !current && !averaged; }
+
+    // Calls visit(texture, weight) for each texture blended, the weights adding up to 1.
+    template <class Visit>
+    void forEach(Visit&& visit) const {
+        if (averaged) {
+            double total = 0.0;
+            for (const auto& entry : averaged->entries) total += entry.value;
+            for (const auto& entry : averaged->entries)
+                if (entry.item) visit(*entry.item, entry.value / total);
+            return;
+        }
+        if (current) visit(*current, previous ? currentWeight : 1.0);
+        if (previous) visit(*previous, 1.0 - currentWeight);
+    }
 };
 TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface, glm::dvec3& local) {
     const auto& entries = texture.map.entries;
@@ -69,6 +87,10 @@ TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, const Surf
     }
     local = patternPoint(texture.pattern, point);
     if (entries.empty()) return blend;
+    if (texture.pattern.kind == PatternKind::Average) {
+        blend.averaged = &texture.map;
+        return blend;
+    }
     if (texture.pattern.kind == PatternKind::MaterialMap) {
         if (texture.pattern.image.picture)
             blend.current = entries[std::size_t(materialIndex(texture.pattern.image, local)) % entries.size()].item.get();
@@ -421,14 +443,14 @@ Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& 
     if (texture.isPlain()) return litLayers(texture, point, surface, rawNormal, ray, hit, weight, state, lightCache, maps);
     glm::dvec3 local;
     const TextureBlend blend = blendAt(texture, point, surface, local);
-    if (!blend.current) return {};
     const EnclosingMaps inner{&texture.pattern, maps};
-    Radiance r = textureColor(*blend.current, local, surface, rawNormal, ray, hit, weight, state, lightCache, &inner);
-    if (!blend.previous) return r;
-    const Radiance other =
-        textureColor(*blend.previous, local, surface, rawNormal, ray, hit, weight, state, lightCache, &inner);
-    const double w = blend.currentWeight;
-    return {w * r.rgb + (1.0 - w) * other.rgb, w * r.transmit + (1.0 - w) * other.transmit};
+    Radiance sum;
+    blend.forEach([&](const Texture& blended, double w) {
+        const Radiance r = textureColor(blended, local, surface, rawNormal, ray, hit, weight, state, lightCache, &inner);
+        sum.rgb += w * r.rgb;
+        sum.transmit += w * r.transmit;
+    });
+    return sum;
 }
 
 // The layer's normal bent in the space of the texture maps it was picked from: carried into each,
@@ -748,11 +770,9 @@ glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point,
     if (!texture.isPlain()) {
         glm::dvec3 local;
         const TextureBlend blend = blendAt(texture, point, surface, local);
-        if (!blend.current) return glm::dvec3(0.0);
-        const glm::dvec3 f = shadowFilter(*blend.current, local, surface, hit, interiors);
-        if (!blend.previous) return f;
-        return blend.currentWeight * f +
-               (1.0 - blend.currentWeight) * shadowFilter(*blend.previous, local, surface, hit, interiors);
+        glm::dvec3 through(0.0);
+        blend.forEach([&](const Texture& blended, double w) { through += w * shadowFilter(blended, local, surface, hit, interiors); });
+        return through;
     }
     glm::dvec3 through(1.0);
     for (const Texture* layer : layersTopFirst(texture))

@@ -25,6 +25,8 @@ add_executable(povtrace_unit_tests
   pattern_bumps_test.cpp
   average_normal_test.cpp
   camera_normal_test.cpp
+  bump_functions_test.cpp
+  texture_average_test.cpp
   surface_uv_test.cpp
   atmosphere_test.cpp
   camera_rays_test.cpp
