@@ -6,6 +6,7 @@ add_library(povtrace_render STATIC
   chi_square.cpp
   focal_blur.cpp
   finish_terms.cpp
+  hit_order.cpp
   iridescence.cpp
   light_ray.cpp
   media.cpp

@@ -9,6 +9,7 @@
 #include "render/camera_rays.h"
 #include "render/finish_terms.h"
 #include "render/gamma.h"
+#include "render/hit_order.h"
 #include "render/iridescence.h"
 #include "render/light_ray.h"
 #include "render/projected_light.h"
@@ -133,10 +134,10 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
     // through. The parser reports the rest as not rendered.
     for (const SceneObject& object : scene.objects) {
         if (!renderable(object)) continue;
-        BoundingBox box = bounds(object);
+        const BoundingBox box = bounds(object);
         // POV-Ray's boxes are kept in single precision: a margin covers their rounding.
         const glm::dvec3 margin = 1e-5 * (glm::abs(box.minimum) + glm::abs(box.maximum)) + 1e-9;
-        drawn_.push_back({&object, {box.minimum - margin, box.maximum + margin}});
+        drawn_.push_back({&object, {box.minimum - margin, box.maximum + margin}, box});
     }
     // POV-Ray gives each object's interior the object's hollow flag; a CSG's children without an
     // interior of their own share their parent's.
@@ -258,9 +259,9 @@ Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState&
     return throughAtmosphere(ray, found ? hit.distance : kNoHitDepth, seen, state);
 }
 
-// The nearest hit among the objects the index offers, as a loop over all of them in order would
-// find it: of two hits at the same distance the object earlier in drawn_ wins, whichever the index
-// offers first.
+// The nearest hit among the objects the index offers. Of two hits at the same distance the object
+// POV-Ray's bounding-box queue takes first wins (render/hit_order.h), and of those the one earlier
+// in drawn_, whichever the index offers first.
 struct Tracer::NearestHit {
     const Tracer& tracer;
     const Ray& ray;
@@ -273,14 +274,21 @@ struct Tracer::NearestHit {
     void test(std::uint32_t index, double& maxDistance, Skip&& skip) {
         const Drawn& drawn = tracer.drawn_[index];
         if (skip(*drawn.object)) return;
-        const bool winsTies = item >= 0 && index < item;
-        const double limit = winsTies ? std::nextafter(maxDistance, kInfinity) : maxDistance;
+        const double limit = item >= 0 ? std::nextafter(maxDistance, kInfinity) : maxDistance;
         if (!mayHit(drawn.box, ray, limit)) return;
         if (auto found = povtrace::nearestHit(*drawn.object, ray, minDistance, limit)) {
+            if (item >= 0 && found->distance == maxDistance && !winsTie(index)) return;
             maxDistance = found->distance;
             hit = {found->object, found->distance, found->normal, found->element, found->localPoint};
             item = index;
         }
+    }
+
+    // Whether drawn object `index` is seen rather than the current one where both lie at the same distance.
+    bool winsTie(std::uint32_t index) const {
+        const double mine = queueDistance(tracer.drawn_[index].povrayBox, ray);
+        const double theirs = queueDistance(tracer.drawn_[std::size_t(item)].povrayBox, ray);
+        return mine < theirs || (mine == theirs && index < item);
     }
 };
 

@@ -166,7 +166,8 @@ private:
     // The objects drawn, each with its bounding box: a ray that misses the box skips the object.
     struct Drawn {
         const SceneObject* object;
-        BoundingBox box;
+        BoundingBox box;        // with a margin for rounding: a ray that misses it misses the object
+        BoundingBox povrayBox;  // as POV-Ray bounds the object, for ties (render/hit_order.h)
     };
     std::vector<Drawn> drawn_;
     struct NearestHit;
