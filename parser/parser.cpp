@@ -238,6 +238,9 @@ void Parser::placeInScene(SceneObject object) {
     // insides; so does a union that is clipped, inverted or has an interior texture, which would look
     // different split up, and a light group, whose lights are its own; so does a bounded one, since a
     // ray that misses the bound misses all of it.
+    // What gives no texture of its own wears #default's as it stands now, when the object is put in
+    // the scene, not as it stood where the object was written or declared (POV-Ray's Post_Process).
+    if (!object.hasTexture) object.texture = defaultTexture_;
     auto* csg = std::get_if<Csg>(&object.shape);
     const bool keepWhole = !object.clippedBy.empty() || !object.boundedBy.empty() || object.inverse ||
                            object.interiorTexture.has_value();

@@ -28,6 +28,7 @@ add_executable(povtrace_unit_tests
   bump_functions_test.cpp
   texture_average_test.cpp
   hit_order_test.cpp
+  default_texture_test.cpp
   surface_uv_test.cpp
   atmosphere_test.cpp
   camera_rays_test.cpp
