@@ -72,7 +72,8 @@ void triangleHit(const BezierNet& patch, const Corner& c0, const Corner& c1, con
     bezierSurfacePoint(patch, c2.u, c2.v, p, n2v);
     glm::dvec3 normal = (1 - a - b) * n0 + a * n1 + b * n2v;
     if (glm::dot(normal, normal) <= kBezierEpsilon) normal = {1, 0, 0};
-    hits.push_back({t, normal});
+    const double u = (1 - a - b) * c0.u + a * c1.u + b * c2.u, v = (1 - a - b) * c0.v + a * c1.v + b * c2.v;
+    hits.push_back({t, normal, -1, {u, v}});
 }
 
 struct Subdivision {

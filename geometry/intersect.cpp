@@ -89,7 +89,7 @@ void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, 
         ScratchHits<LocalHit> found;
         shapeHits(object.shape, ray, lo, hi, *found);
         for (const LocalHit& hit : *found)
-            hits.push_back({hit.distance, hit.normal, &object, hit.element, ray.at(hit.distance)});
+            hits.push_back({hit.distance, hit.normal, &object, hit.element, ray.at(hit.distance), hit.parameters});
         return;
     }
     const CsgKind kind = csg->kind == CsgKind::Union && inverted ? CsgKind::Merge : csg->kind;
@@ -182,7 +182,8 @@ std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, 
         ScratchHits<LocalHit> scratch;
         LocalHit hit;
         if (!shapeNearestHit(object.shape, local, minDistance, maxDistance, *scratch, hit)) return std::nullopt;
-        return SurfaceHit{hit.distance, worldNormal(object, hit.normal), &object, hit.element, local.at(hit.distance)};
+        return SurfaceHit{hit.distance, worldNormal(object, hit.normal), &object, hit.element, local.at(hit.distance),
+                          hit.parameters};
     }
     ScratchHits<SurfaceHit> scratch;
     std::vector<SurfaceHit>& hits = *scratch;

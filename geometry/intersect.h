@@ -19,6 +19,7 @@ struct SurfaceHit {
     // Where the ray met the primitive, in the primitive's own space: what its uv coordinates are
     // worked out from (geometry/surface_uv.h), whatever CSG and transformations lie above it.
     glm::dvec3 localPoint{0.0};
+    glm::dvec2 parameters{0.0};  // a bicubic patch's own (u, v) at the hit (LocalHit::parameters)
 };
 
 // Every hit with distance in (minDistance, maxDistance), in no particular order. The ray is in the

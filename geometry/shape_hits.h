@@ -5,6 +5,7 @@
 #include "geometry/ray.h"
 #include "scene/shape.h"
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <memory>
@@ -16,6 +17,7 @@ struct LocalHit {
     double distance = 0.0;   // along the ray, in units of its direction
     glm::dvec3 normal{0.0};  // outward, in the shape's space, not necessarily unit length
     int element = -1;        // which triangle of a mesh; -1 for other shapes
+    glm::dvec2 parameters{0.0};  // a bicubic patch's (u, v) on its own grid there, for its uv coordinates
 };
 
 // The kd-tree over a mesh's triangles, for MeshData::triangleTree (null for a few triangles).

@@ -106,13 +106,24 @@ glm::dvec2 torusUv(const Torus& torus, const glm::dvec3& point) {
     return {u, v};
 }
 
+// The patch's grid runs from uv_vectors' first corner to its second along the grid's v and on to its
+// fourth and third along u (POV-Ray's Compute_Texture_UV, which takes the grid's (v, u)).
+glm::dvec2 bicubicPatchUv(const BicubicPatch& patch, const glm::dvec2& parameters) {
+    const auto& c = patch.uvCorners;
+    const double along = parameters.y, across = parameters.x;
+    const glm::dvec2 near = c[0] + along * (c[1] - c[0]);
+    const glm::dvec2 far = c[3] + along * (c[2] - c[3]);
+    return near + across * (far - near);
+}
+
 glm::dvec2 surfaceUv(const SceneObject& primitive, int element, const glm::dvec3& localPoint,
-                     const glm::dvec3& worldPoint) {
+                     const glm::dvec3& worldPoint, const glm::dvec2& parameters) {
     if (const auto* mesh = std::get_if<Mesh>(&primitive.shape); mesh && element >= 0)
         return meshUv(*mesh->data, mesh->data->triangles[std::size_t(element)], localPoint);
     if (const auto* sphere = std::get_if<Sphere>(&primitive.shape)) return sphereUv(*sphere, localPoint);
     if (const auto* box = std::get_if<Box>(&primitive.shape)) return boxUv(*box, localPoint);
     if (const auto* torus = std::get_if<Torus>(&primitive.shape)) return torusUv(*torus, localPoint);
+    if (const auto* patch = std::get_if<BicubicPatch>(&primitive.shape)) return bicubicPatchUv(*patch, parameters);
     return {worldPoint.x, worldPoint.y};
 }
 

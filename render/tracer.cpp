@@ -279,7 +279,7 @@ struct Tracer::NearestHit {
         if (auto found = povtrace::nearestHit(*drawn.object, ray, minDistance, limit)) {
             if (item >= 0 && found->distance == maxDistance && !winsTie(index)) return;
             maxDistance = found->distance;
-            hit = {found->object, found->distance, found->normal, found->element, found->localPoint};
+            hit = {found->object, found->distance, found->normal, found->element, found->localPoint, found->parameters};
             item = index;
         }
     }
@@ -419,6 +419,7 @@ SurfacePoint Tracer::surfaceAt(const Ray& ray, const Hit& hit, const glm::dvec3&
     surface.primitive = hit.primitive;
     surface.element = hit.element;
     surface.localPoint = hit.localPoint;
+    surface.uv = surfaceUv(*hit.primitive, hit.element, hit.localPoint, surface.point, hit.parameters);
     return surface;
 }
 
@@ -723,6 +724,9 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
         const auto found = povtrace::nearestHit(*drawn_[blocker].object, ray, kShadowTolerance, distance);
         const bool blocks = found && found->distance < distance - margin &&
                             isBlack(filterAt({found->object, found->distance, found->normal, found->element, found->localPoint}));
+        const bool blocks = found && found->distance < distance - kShadowTolerance &&
+                            isBlack(filterAt({found->object, found->distance, found->normal, found->element,
+                                              found->localPoint, found->parameters}));
         threadStatistics().countTest(Extra::ShadowCacheHit, blocks);
         if (blocks) return glm::dvec3(0.0);
     }

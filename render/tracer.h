@@ -80,6 +80,7 @@ private:
         glm::dvec3 normal{0.0};  // as the geometry gives it: out of the solid
         int element = -1;        // the triangle of a mesh
         glm::dvec3 localPoint{0.0};  // the hit in the primitive's own space, for its uv coordinates
+        glm::dvec2 parameters{0.0};  // a bicubic patch's own (u, v) at the hit, for its uv coordinates
     };
     // What the textures of the hit are looked up on: the surface at the hit, with its uv coordinates.
     SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, const glm::dvec3& normal) const;

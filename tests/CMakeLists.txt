@@ -29,6 +29,7 @@ add_executable(povtrace_unit_tests
   texture_average_test.cpp
   hit_order_test.cpp
   default_texture_test.cpp
+  bicubic_patch_uv_test.cpp
   surface_uv_test.cpp
   atmosphere_test.cpp
   camera_rays_test.cpp
