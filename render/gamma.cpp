@@ -6,7 +6,7 @@
 namespace povtrace {
 
 GammaPolicy gammaPolicy(const Scene& scene) {
-    if (scene.globals.assumedGamma) return {true, *scene.globals.assumedGamma};
+    if (scene.globals.assumedGamma) return {true, *scene.globals.assumedGamma, scene.languageVersion < 3.7};
     // Without assumed_gamma, 3.7 scenes default to 1.0; older ones switch gamma handling off.
     if (scene.languageVersion >= 3.7) return {true, 1.0};
     return {false, 1.0};

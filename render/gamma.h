@@ -15,6 +15,9 @@ namespace povtrace {
 struct GammaPolicy {
     bool enabled = true;
     double workingGamma = 1.0;  // scene value v means linear light v^workingGamma
+    // A scene before 3.7 that sets assumed_gamma (POV-Ray's "AssumedGamma36" mode) takes an image
+    // that names no gamma of its own as already in the working gamma: its values are used as they are.
+    bool imagesInWorkingGamma = false;
 };
 
 GammaPolicy gammaPolicy(const Scene& scene);

@@ -168,6 +168,7 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
     const GammaPolicy gamma = gammaPolicy(scene);
     lookup_.gammaHandling = gamma.enabled;
     lookup_.workingGamma = gamma.workingGamma;
+    lookup_.imagesInWorkingGamma = gamma.imagesInWorkingGamma;
     lookup_.noiseGenerator = scene.globals.noiseGenerator.value_or(scene.languageVersion < 3.5 ? 1 : 2);
     if (scene.globals.numberOfWaves != kDefaultWaveCount) {
         waves_ = std::make_unique<const WaveSources>(makeWaveSources(scene.globals.numberOfWaves));

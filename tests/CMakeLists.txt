@@ -30,6 +30,7 @@ add_executable(povtrace_unit_tests
   hit_order_test.cpp
   default_texture_test.cpp
   bicubic_patch_uv_test.cpp
+  legacy_image_gamma_test.cpp
   surface_uv_test.cpp
   atmosphere_test.cpp
   camera_rays_test.cpp

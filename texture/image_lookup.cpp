@@ -24,7 +24,7 @@ double decode(const ImageMap& image, double value) {
 }
 
 double fromFile(const ImageMap& image, double value, const LookupSettings& settings) {
-    if (!settings.gammaHandling) return value;
+    if (!settings.gammaHandling || (settings.imagesInWorkingGamma && !image.gamma && !image.srgb)) return value;
     const double linear = decode(image, value);
     return settings.workingGamma == 1.0 ? linear : std::pow(linear, 1.0 / settings.workingGamma);
 }

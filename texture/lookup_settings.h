@@ -10,6 +10,8 @@ struct LookupSettings {
     // light and re-encoded for the working gamma; with it off they are used as the file has them.
     bool gammaHandling = true;
     double workingGamma = 1.0;
+    // Images that name no gamma are taken as in the working gamma already (render/gamma.h).
+    bool imagesInWorkingGamma = false;
     // global_settings { noise_generator }, or the default of the scene's language version (1 before
     // 3.5, else 2): the noise of patterns that do not name their own.
     int noiseGenerator = 2;
