@@ -420,7 +420,7 @@ SurfacePoint Tracer::surfaceAt(const Ray& ray, const Hit& hit, const glm::dvec3&
     surface.primitive = hit.primitive;
     surface.element = hit.element;
     surface.localPoint = hit.localPoint;
-    surface.uv = surfaceUv(*hit.primitive, hit.element, hit.localPoint, surface.point, hit.parameters);
+    surface.parameters = hit.parameters;
     return surface;
 }
 
@@ -724,8 +724,6 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     if (blocker >= 0) {
         const auto found = povtrace::nearestHit(*drawn_[blocker].object, ray, kShadowTolerance, distance);
         const bool blocks = found && found->distance < distance - margin &&
-                            isBlack(filterAt({found->object, found->distance, found->normal, found->element, found->localPoint}));
-        const bool blocks = found && found->distance < distance - kShadowTolerance &&
                             isBlack(filterAt({found->object, found->distance, found->normal, found->element,
                                               found->localPoint, found->parameters}));
         threadStatistics().countTest(Extra::ShadowCacheHit, blocks);

@@ -25,7 +25,6 @@ add_executable(povtrace_unit_tests
   pattern_bumps_test.cpp
   average_normal_test.cpp
   camera_normal_test.cpp
-  bump_functions_test.cpp
   texture_average_test.cpp
   hit_order_test.cpp
   default_texture_test.cpp

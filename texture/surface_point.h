@@ -22,6 +22,7 @@ struct SurfacePoint {
     const SceneObject* primitive = nullptr;
     int element = -1;
     glm::dvec3 localPoint{0.0};
+    glm::dvec2 parameters{0.0};  // a bicubic patch's own (u, v) at the hit
 };
 
 // Where uv_mapping looks its item up: <u, v, 0>, which the item's own transformations then move.
