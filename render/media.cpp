@@ -166,7 +166,12 @@ private:
 
     glm::dvec3 densityAt(const Media& media, const glm::dvec3& point) const {
         glm::dvec3 density(1.0);
-        for (const Pigment& pigment : media.densities) density *= pigmentColor(pigment, point, settings_).rgb;
+        for (const Pigment& pigment : media.densities) {
+            // Nothing multiplies a zero back: the later (often costlier, turbulent) densities are
+            // not looked up where an earlier one is empty.
+            if (density == glm::dvec3(0.0)) break;
+            density *= pigmentColor(pigment, point, settings_).rgb;
+        }
         return density;
     }
 
