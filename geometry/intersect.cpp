@@ -1,43 +1,14 @@
 #include "geometry/intersect.h"
-#include "geometry/per_thread.h"
-
+#include "geometry/scratch_hits.h"
 #include "geometry/shape_hits.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <deque>
 
 namespace povtrace {
 
 namespace {
-
-// Scratch lists for the hits of one call, reused across calls on this thread so that finding a hit
-// allocates nothing once the lists have grown. CSG nests calls: each level borrows its own list.
-template <typename Hit>
-class ScratchHits {
-public:
-    ScratchHits() : list_(take()) { list_.clear(); }
-    ~ScratchHits() { --depth(); }
-    ScratchHits(const ScratchHits&) = delete;
-    ScratchHits& operator=(const ScratchHits&) = delete;
-    std::vector<Hit>& operator*() { return list_; }
-    std::vector<Hit>* operator->() { return &list_; }
-
-private:
-    // A deque: a deeper level adding its list leaves the shallower levels' lists where they are.
-    static std::deque<std::vector<Hit>>& pool() { return perThread<std::deque<std::vector<Hit>>>(); }
-    static std::size_t& depth() {
-        thread_local std::size_t d = 0;
-        return d;
-    }
-    static std::vector<Hit>& take() {
-        auto& lists = pool();
-        if (depth() == lists.size()) lists.emplace_back();
-        return lists[depth()++];
-    }
-    std::vector<Hit>& list_;
-};
 
 // Whether the point on child `skip`'s surface lies where a CSG of this kind keeps surface: anywhere
 // for a union, inside every other child for an intersection, outside every other child for a merge.
@@ -132,6 +103,13 @@ bool passesBounds(const SceneObject& object, const Ray& local) {
     return true;
 }
 
+// The ray in the object's own space; as it is where nothing moves the object, as in POV-Ray, which
+// keeps no transformation for such an object.
+Ray inObjectSpace(const SceneObject& object, const Ray& ray) {
+    if (object.transform.isIdentity()) return ray;
+    return {object.transform.inversePoint(ray.origin), object.transform.inverseDirection(ray.direction)};
+}
+
 // A hit's normal in the object's parent space: through the transformation, unit length, flipped by
 // `inverse`. Left alone where nothing moves it, so that it keeps the signs of its zeros, as
 // POV-Ray's does.
@@ -148,7 +126,7 @@ namespace {
 
 void hitsOf(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance, bool inverted,
             std::vector<SurfaceHit>& hits) {
-    const Ray local{object.transform.inversePoint(ray.origin), object.transform.inverseDirection(ray.direction)};
+    const Ray local = inObjectSpace(object, ray);
     if (!object.boundedBy.empty() && !passesBounds(object, local)) return;
     const std::size_t first = hits.size();
     localHits(object, local, minDistance, maxDistance, inverted || object.inverse, hits);
@@ -178,10 +156,9 @@ void allHits(const SceneObject& object, const Ray& ray, double minDistance, doub
 std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance) {
     // A plain primitive, the common case, straight to its nearest hit: no lists of every hit.
     if (!std::holds_alternative<Csg>(object.shape) && object.boundedBy.empty() && object.clippedBy.empty()) {
-        const Ray local{object.transform.inversePoint(ray.origin), object.transform.inverseDirection(ray.direction)};
-        ScratchHits<LocalHit> scratch;
+        const Ray local = inObjectSpace(object, ray);
         LocalHit hit;
-        if (!shapeNearestHit(object.shape, local, minDistance, maxDistance, *scratch, hit)) return std::nullopt;
+        if (!shapeNearestHit(object.shape, local, minDistance, maxDistance, hit)) return std::nullopt;
         return SurfaceHit{hit.distance, worldNormal(object, hit.normal), &object, hit.element, local.at(hit.distance),
                           hit.parameters};
     }
@@ -194,7 +171,7 @@ std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, 
 }
 
 bool inside(const SceneObject& object, const glm::dvec3& point) {
-    const glm::dvec3 p = object.transform.inversePoint(point);
+    const glm::dvec3 p = object.transform.isIdentity() ? point : object.transform.inversePoint(point);
     bool in = false;
     if (const auto* csg = std::get_if<Csg>(&object.shape)) {
         const auto& c = csg->children;

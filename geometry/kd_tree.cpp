@@ -1,4 +1,5 @@
 #include "geometry/kd_tree.h"
+#include "geometry/per_thread.h"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -111,16 +112,6 @@ inline void consider(const FloatBox& voxel, double voxelArea, int axis, float po
 }
 
 }  // namespace
-
-struct KdTree::Mailbox {
-    std::vector<std::uint32_t> stamps;
-    std::uint32_t current = 0;
-};
-
-struct KdTree::Mailboxes {
-    std::size_t items = 0;
-    tbb::enumerable_thread_specific<Mailbox> perThread;
-};
 
 // A part of the tree built on its own: node and item indices count from its own beginning, so
 // that subtrees built side by side can be spliced one after the other.
@@ -383,9 +374,8 @@ struct KdTree::Builder {
     }
 };
 
-KdTree::KdTree(const std::vector<BoundingBox>& boxes) : mailboxes_(std::make_unique<Mailboxes>()) {
+KdTree::KdTree(const std::vector<BoundingBox>& boxes)  {
     shape_.items = boxes.size();
-    mailboxes_->items = boxes.size();
     if (boxes.empty()) return;
     Builder builder;
     builder.boxes.resize(boxes.size());
@@ -418,21 +408,33 @@ KdTree::KdTree(const std::vector<BoundingBox>& boxes) : mailboxes_(std::make_uni
 
 KdTree::~KdTree() = default;
 
-KdTree::Mailbox& KdTree::startWalk(std::uint32_t& stamp) const {
-    Mailbox& mailbox = mailboxes_->perThread.local();
-    if (mailbox.stamps.size() != mailboxes_->items) mailbox.stamps.assign(mailboxes_->items, 0);
+namespace {
+
+struct Mailbox {
+    std::vector<std::uint32_t> stamps;
+    std::uint32_t current = 0;
+};
+
+struct WalksOfThisThread {
+    std::vector<std::unique_ptr<Mailbox>> byDepth;  // pointers: a deeper walk may add one while this one runs
+    std::size_t depth = 0;
+};
+
+}  // namespace
+
+KdTree::Walk::Walk(std::size_t items) {
+    WalksOfThisThread& walks = perThread<WalksOfThisThread>();
+    if (walks.depth == walks.byDepth.size()) walks.byDepth.push_back(std::make_unique<Mailbox>());
+    Mailbox& mailbox = *walks.byDepth[walks.depth++];
+    // Stamps of other walks are all older than this walk's; new entries, 0, are older still.
+    if (mailbox.stamps.size() < items) mailbox.stamps.resize(items, 0);
     if (++mailbox.current == 0) {  // the stamps wrapped round: start afresh
         std::fill(mailbox.stamps.begin(), mailbox.stamps.end(), 0);
         mailbox.current = 1;
     }
-    stamp = mailbox.current;
-    return mailbox;
-}
-
-bool KdTree::offered(Mailbox& mailbox, std::uint32_t item, std::uint32_t stamp) {
-    if (mailbox.stamps[item] == stamp) return false;
-    mailbox.stamps[item] = stamp;
-    return true;
+    stamps_ = mailbox.stamps.data();
+    stamp_ = mailbox.current;
+    depth_ = &walks.depth;
 }
 
 bool KdTree::clipToBounds(const Ray& ray, double maxDistance, double& tMin, double& tMax) const {

@@ -51,14 +51,10 @@ private:
         int axis() const { return int(axisOrCount & 3); }
         std::uint32_t count() const { return axisOrCount >> 2; }
     };
-    struct Mailbox;  // which items this thread's current walk has offered already
-    struct Mailboxes;
+    class Walk;
     struct Subtree;
     struct Builder;
 
-    // Starts a walk: a fresh stamp in this thread's mailbox.
-    Mailbox& startWalk(std::uint32_t& stamp) const;
-    static bool offered(Mailbox& mailbox, std::uint32_t item, std::uint32_t stamp);
     bool clipToBounds(const Ray& ray, double maxDistance, double& tMin, double& tMax) const;
 
     static constexpr int kMaxDepth = 64;
@@ -66,16 +62,37 @@ private:
     BoundingBox bounds_;
     std::vector<Node> nodes_;
     std::vector<std::uint32_t> items_;
-    std::unique_ptr<Mailboxes> mailboxes_;
     Shape shape_;
+};
+
+// The mailbox of one walk: which items it has offered already, as a stamp per item equal to the walk's
+// own. Each thread keeps one mailbox per nesting depth (a mesh's tree is walked inside the scene's),
+// shared by the walks at that depth whatever their tree, since they follow one another.
+class KdTree::Walk {
+public:
+    explicit Walk(std::size_t items);
+    ~Walk() { --*depth_; }
+    Walk(const Walk&) = delete;
+    Walk& operator=(const Walk&) = delete;
+
+    // True the first time `item` is offered in this walk.
+    bool offer(std::uint32_t item) {
+        if (stamps_[item] == stamp_) return false;
+        stamps_[item] = stamp_;
+        return true;
+    }
+
+private:
+    std::uint32_t* stamps_;
+    std::uint32_t stamp_;
+    std::size_t* depth_;  // this thread's nesting depth of walks
 };
 
 template <typename Visit>
 void KdTree::forEachCandidate(const Ray& ray, double& maxDistance, Visit&& visit) const {
     double tMin, tMax;
     if (nodes_.empty() || !clipToBounds(ray, maxDistance, tMin, tMax)) return;
-    std::uint32_t stamp;
-    Mailbox& mailbox = startWalk(stamp);
+    Walk walk(shape_.items);
     const glm::dvec3 inverse = 1.0 / ray.direction;
     struct Pending {
         std::uint32_t node;
@@ -119,7 +136,7 @@ void KdTree::forEachCandidate(const Ray& ray, double& maxDistance, Visit&& visit
         }
         const std::uint32_t* item = items_.data() + node.other;
         for (const std::uint32_t* end = item + node.count(); item != end; ++item)
-            if (offered(mailbox, *item, stamp) && !visit(*item, maxDistance)) return;
+            if (walk.offer(*item) && !visit(*item, maxDistance)) return;
         if (top == 0) return;
         --top;
         index = pending[top].node;

@@ -12,6 +12,7 @@
 #include "geometry/polynomial_surface.h"
 #include "geometry/prism.h"
 #include "geometry/roots.h"
+#include "geometry/scratch_hits.h"
 #include "geometry/sor.h"
 #include "geometry/sphere_sweep_hits.h"
 #include "geometry/statistics.h"
@@ -445,24 +446,48 @@ void shapeHits(const Shape& shape, const Ray& ray, double lo, double hi, std::ve
     threadStatistics().countTest(shape, hits.size() > before);
 }
 
-bool shapeNearestHit(const Shape& shape, const Ray& ray, double lo, double hi, std::vector<LocalHit>& scratch,
-                     LocalHit& nearest) {
-    if (const auto* mesh = std::get_if<Mesh>(&shape)) {
-        const bool hit = meshNearestHit(*mesh, ray, lo, hi, nearest);
-        threadStatistics().countTest(shape, hit);
-        return hit;
+namespace {
+
+// The nearest hit straight away for the shapes that can tell it without listing every hit (the
+// commonest ones, spheres and planes, and the ones with a tree inside); the others list their hits
+// and the first of the nearest is taken, as shapeHits would order them.
+struct NearestOf {
+    const Ray& ray;
+    double lo, hi;
+    LocalHit& nearest;
+
+    bool operator()(const Sphere& s) const {
+        const glm::dvec3 oc = ray.origin - s.center;
+        double t[2];
+        const int n = solveQuadratic(glm::dot(ray.direction, ray.direction), 2 * glm::dot(oc, ray.direction),
+                                     glm::dot(oc, oc) - s.radius * s.radius, t);
+        for (int i = 0; i < n; ++i) {  // the roots come nearer first
+            if (t[i] > lo && t[i] < hi) {
+                nearest = {t[i], (ray.at(t[i]) - s.center) / s.radius};
+                return true;
+            }
+        }
+        return false;
     }
-    if (const auto* field = std::get_if<HeightField>(&shape)) {
-        const bool hit = heightFieldNearestHit(*field, ray, lo, hi, nearest);
-        threadStatistics().countTest(shape, hit);
-        return hit;
+    bool operator()(const Mesh& mesh) const { return meshNearestHit(mesh, ray, lo, hi, nearest); }
+    bool operator()(const HeightField& field) const { return heightFieldNearestHit(field, ray, lo, hi, nearest); }
+    template <typename Other>
+    bool operator()(const Other& shape) const {
+        ScratchHits<LocalHit> hits;
+        HitsOf{ray, lo, hi, *hits}(shape);
+        if (hits->empty()) return false;
+        nearest = *std::min_element(hits->begin(), hits->end(),
+                                    [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
+        return true;
     }
-    scratch.clear();
-    shapeHits(shape, ray, lo, hi, scratch);
-    if (scratch.empty()) return false;
-    nearest = *std::min_element(scratch.begin(), scratch.end(),
-                                [](const LocalHit& a, const LocalHit& b) { return a.distance < b.distance; });
-    return true;
+};
+
+}  // namespace
+
+bool shapeNearestHit(const Shape& shape, const Ray& ray, double lo, double hi, LocalHit& nearest) {
+    const bool hit = std::visit(NearestOf{ray, lo, hi, nearest}, shape);
+    threadStatistics().countTest(shape, hit);
+    return hit;
 }
 
 namespace {

@@ -34,10 +34,8 @@ bool hasSurface(const Shape& shape);
 // Every hit with distance in (minDistance, maxDistance), in no particular order. Not for Csg.
 void shapeHits(const Shape& shape, const Ray& ray, double minDistance, double maxDistance, std::vector<LocalHit>& hits);
 
-// The nearest of those hits, as the first of the nearest in shapeHits' list. `scratch` is room for
-// the shapes that find every hit first. Not for Csg.
-bool shapeNearestHit(const Shape& shape, const Ray& ray, double minDistance, double maxDistance,
-                     std::vector<LocalHit>& scratch, LocalHit& nearest);
+// The nearest of those hits, as the first of the nearest in shapeHits' list. Not for Csg.
+bool shapeNearestHit(const Shape& shape, const Ray& ray, double minDistance, double maxDistance, LocalHit& nearest);
 
 // Whether `point` is inside the primitive. Surfaces without an inside (triangles, discs, polygons,
 // meshes without inside_vector) have none, as in POV-Ray. Not for Csg.

@@ -43,10 +43,18 @@ bool isBlack(const glm::dvec3& c) {
 
 double brightest(const glm::dvec3& c) { return std::max({c.r, c.g, c.b}); }
 
+// std::nextafter(d, infinity) for the distances a ray search keeps (never negative, maybe infinite),
+// without the library call every object test would make.
+double nextUp(double d) {
+    if (!(d < kInfinity)) return d;
+    if (d == 0.0) return std::numeric_limits<double>::denorm_min();
+    return std::bit_cast<double>(std::bit_cast<std::uint64_t>(d) + 1);
+}
+
 // The layers of a texture as POV-Ray lists them: the one drawn on top first.
-std::vector<const Texture*> layersTopFirst(const Texture& texture) {
-    std::vector<const Texture*> layers;
-    layers.reserve(texture.layersAbove.size() + 1);
+using Layers = SmallVector<const Texture*, 4>;
+Layers layersTopFirst(const Texture& texture) {
+    Layers layers;
     for (auto it = texture.layersAbove.rbegin(); it != texture.layersAbove.rend(); ++it) layers.push_back(&*it);
     layers.push_back(&texture);
     return layers;
@@ -207,17 +215,18 @@ void Tracer::describeIndex(std::size_t& objects, std::size_t& unbounded, KdTree:
 
 namespace {
 
-// Whether the ray passes through the box within (0, maxDistance): slabs, as for a box shape.
-bool slabsHit(const BoundingBox& box, const Ray& ray, double maxDistance) {
+// Whether the ray passes through the box within (0, maxDistance): slabs, as for a box shape, with
+// the ray's reciprocal direction worked out once for all the boxes it is tested against.
+bool slabsHit(const BoundingBox& box, const Ray& ray, const glm::dvec3& inverseDirection, double maxDistance) {
     if (box.maximum.x >= kUnboundedExtent || box.minimum.x <= -kUnboundedExtent) return true;
     double tNear = 0, tFar = maxDistance;
     for (int axis = 0; axis < 3; ++axis) {
-        const double d = ray.direction[axis], o = ray.origin[axis];
-        if (d == 0) {
+        const double o = ray.origin[axis];
+        if (ray.direction[axis] == 0) {
             if (o < box.minimum[axis] || o > box.maximum[axis]) return false;
             continue;
         }
-        double t1 = (box.minimum[axis] - o) / d, t2 = (box.maximum[axis] - o) / d;
+        double t1 = (box.minimum[axis] - o) * inverseDirection[axis], t2 = (box.maximum[axis] - o) * inverseDirection[axis];
         if (t1 > t2) std::swap(t1, t2);
         tNear = std::max(tNear, t1);
         tFar = std::min(tFar, t2);
@@ -226,8 +235,8 @@ bool slabsHit(const BoundingBox& box, const Ray& ray, double maxDistance) {
     return true;
 }
 
-bool mayHit(const BoundingBox& box, const Ray& ray, double maxDistance) {
-    const bool hit = slabsHit(box, ray, maxDistance);
+bool mayHit(const BoundingBox& box, const Ray& ray, const glm::dvec3& inverseDirection, double maxDistance) {
+    const bool hit = slabsHit(box, ray, inverseDirection, maxDistance);
     threadStatistics().countTest(Extra::BoundingBox, hit);
     return hit;
 }
@@ -269,14 +278,15 @@ struct Tracer::NearestHit {
     double minDistance;
     Hit hit;
     std::int64_t item = -1;
+    glm::dvec3 inverseDirection = 1.0 / ray.direction;
 
     // Tests the drawn object `index` against the ray up to maxDistance, and keeps its hit if nearer.
     template <typename Skip>
     void test(std::uint32_t index, double& maxDistance, Skip&& skip) {
         const Drawn& drawn = tracer.drawn_[index];
         if (skip(*drawn.object)) return;
-        const double limit = item >= 0 ? std::nextafter(maxDistance, kInfinity) : maxDistance;
-        if (!mayHit(drawn.box, ray, limit)) return;
+        const double limit = item >= 0 ? nextUp(maxDistance) : maxDistance;
+        if (!mayHit(drawn.box, ray, inverseDirection, limit)) return;
         if (auto found = povtrace::nearestHit(*drawn.object, ray, minDistance, limit)) {
             if (item >= 0 && found->distance == maxDistance && !winsTie(index)) return;
             maxDistance = found->distance;
@@ -432,7 +442,7 @@ Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double wei
     // uv_mapping: the object's textures are looked up at <u, v, 0> instead of the point.
     const glm::dvec3 texturePoint = hit.primitive->uvMapping ? uvPoint(surface) : surface.point;
     // Each light's colour after the shadow test, shared by all layers and blended textures of the hit.
-    std::vector<std::optional<glm::dvec3>> lightCache(scene_.lights.size());
+    LightCache lightCache(scene_.lights.size(), std::nullopt);
     const WeightedTextures textures = texturesAt(hit, surface.point, fromInside);
     Radiance sum;
     for (int i = 0; i < textures.count; ++i) {
@@ -448,7 +458,7 @@ Tracer::Radiance Tracer::surfaceColor(const Ray& ray, const Hit& hit, double wei
 
 Tracer::Radiance Tracer::textureColor(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
                                       const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
-                                      const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache,
+                                      const RayState& state, LightCache& lightCache,
                                       const EnclosingMaps* maps) const {
     if (texture.isPlain()) return litLayers(texture, point, surface, rawNormal, ray, hit, weight, state, lightCache, maps);
     glm::dvec3 local;
@@ -481,7 +491,7 @@ glm::dvec3 Tracer::bentInMaps(const Normal& normal, const glm::dvec3& point, con
 // it; then the light passing through all of them (refraction), then each layer's reflection.
 Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& texturePoint, const SurfacePoint& surface,
                                    const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
-                                   const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache,
+                                   const RayState& state, LightCache& lightCache,
                                    const EnclosingMaps* maps) const {
     // Light, shadows, reflection and refraction start where the ray met the surface, wherever the
     // texture was looked up.
@@ -493,11 +503,11 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
         glm::dvec3 normal;
         Reflectivity reflectivity;
     };
-    std::vector<LayerReflection> reflections;
+    SmallVector<LayerReflection, 4> reflections;
     Radiance result;
     glm::dvec3 filter(1.0);  // what of the light from behind gets through the layers so far
     double clearness = 1.0;
-    const std::vector<const Texture*> layers = layersTopFirst(texture);
+    const Layers layers = layersTopFirst(texture);
     glm::dvec3 topNormal = rawNormal;
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
@@ -562,7 +572,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
 glm::dvec3 Tracer::lightContribution(std::size_t lightIndex, const Finish& finish, const glm::dvec3& point,
                                      const Ray& eye, const glm::dvec3& normal, const glm::dvec3& pigment,
                                      double layerOpacity, const Appearance& appearance, const RayState& state,
-                                     std::vector<std::optional<glm::dvec3>>& lightCache) const {
+                                     LightCache& lightCache) const {
     const LightSource& light = scene_.lights[lightIndex];
     const LightRay toLight = lightRay(light, point);
     glm::dvec3 color = light.color.rgb * lightAttenuation(light, point, toLight);

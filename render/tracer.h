@@ -11,6 +11,7 @@
 #include "render/appearance.h"
 #include "render/media.h"
 #include "render/object_index.h"
+#include "render/small_vector.h"
 #include "scene/scene.h"
 #include "texture/lookup_settings.h"
 #include "texture/wave_sources.h"
@@ -44,6 +45,10 @@ public:
     void describeIndex(std::size_t& objects, std::size_t& unbounded, KdTree::Shape& tree) const;
 
 private:
+    // Each light's colour after the shadow test at one hit, by light index: shared by the hit's layers
+    // and blended textures, filled in as they ask.
+    using LightCache = SmallVector<std::optional<glm::dvec3>, 8>;
+
     // Colour with the transmittance that the alpha channel is made from.
     struct Radiance {
         glm::dvec3 rgb{0.0};
@@ -129,18 +134,18 @@ private:
     };
     Radiance textureColor(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
                           const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
-                          const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache,
+                          const RayState& state, LightCache& lightCache,
                           const EnclosingMaps* maps = nullptr) const;
     Radiance litLayers(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface,
                        const glm::dvec3& rawNormal, const Ray& ray, const Hit& hit, double weight,
-                       const RayState& state, std::vector<std::optional<glm::dvec3>>& lightCache,
+                       const RayState& state, LightCache& lightCache,
                        const EnclosingMaps* maps) const;
     glm::dvec3 bentInMaps(const Normal& normal, const glm::dvec3& point, const SurfacePoint& surface,
                           const glm::dvec3& rawNormal, const EnclosingMaps* maps) const;
     glm::dvec3 lightContribution(std::size_t lightIndex, const Finish& finish, const glm::dvec3& point,
                                  const Ray& eye, const glm::dvec3& normal, const glm::dvec3& pigment,
                                  double layerOpacity, const Appearance& appearance, const RayState& state,
-                                 std::vector<std::optional<glm::dvec3>>& lightCache) const;
+                                 LightCache& lightCache) const;
     Radiance reflect(const Finish& finish, const glm::dvec3& point, const Ray& ray, const glm::dvec3& normal,
                      const glm::dvec3& rawNormal, double weight, const RayState& state) const;
     // The refracted (or, at total internal reflection, reflected) light; `totalReflection` says which.

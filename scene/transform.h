@@ -17,6 +17,10 @@ struct Transform {
     glm::dmat4 matrix{1.0};
     glm::dmat4 inverse{1.0};
 
+    Transform() = default;
+    Transform(const glm::dmat4& forward, const glm::dmat4& backward)
+        : matrix(forward), inverse(backward), identity_(forward == glm::dmat4(1.0)) {}
+
     static Transform translation(const glm::dvec3& offset);
     static Transform scaling(const glm::dvec3& factors);
     // Degrees about x, then y, then z, as POV-Ray's `rotate <x, y, z>`.
@@ -27,7 +31,8 @@ struct Transform {
     // This transformation, followed by `next`.
     Transform then(const Transform& next) const { return {next.matrix * matrix, inverse * next.inverse}; }
     Transform inverted() const { return {inverse, matrix}; }
-    bool isIdentity() const { return matrix == glm::dmat4(1.0); }
+    // Known when made: every ray-object test asks.
+    bool isIdentity() const { return identity_; }
 
     glm::dvec3 point(const glm::dvec3& p) const { return glm::dvec3(matrix * glm::dvec4(p, 1.0)); }
     glm::dvec3 direction(const glm::dvec3& d) const { return glm::dvec3(matrix * glm::dvec4(d, 0.0)); }
@@ -37,6 +42,9 @@ struct Transform {
     glm::dvec3 normal(const glm::dvec3& n) const {
         return glm::dvec3(glm::transpose(inverse) * glm::dvec4(n, 0.0));
     }
+
+private:
+    bool identity_ = true;
 };
 
 }  // namespace povtrace
