@@ -143,7 +143,7 @@ Rainbow Parser::parseRainbow() {
         case Keyword::ColorMap: case Keyword::ColourMap: {
             Pigment pigment;
             pigment.pattern = makePattern(PatternKind::Gradient);
-            pigment.pattern.gradient = {1.0, 0.0, 0.0};
+            pigment.pattern.parameters.edit().gradient = {1.0, 0.0, 0.0};
             pigment.map = parseColorMap();
             rainbow.pigment = std::move(pigment);
             return true;

@@ -211,7 +211,8 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
     for (const ListPattern& list : kListPatterns) {
         if (list.keyword != keyword) continue;
         take();
-        if (list.kind == PatternKind::Brick && pattern.kind != PatternKind::Brick) pattern.brick = BrickParameters{};
+        if (list.kind == PatternKind::Brick && pattern.kind != PatternKind::Brick)
+            pattern.parameters.edit().brick = BrickParameters{};
         pattern.kind = list.kind;
         pattern.frequency = 0.0;
         return list.count;
@@ -220,7 +221,7 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
     switch (keyword) {
     case Keyword::Agate:
         pattern.kind = PatternKind::Agate;
-        pattern.agateTurbulence = 1.0;
+        pattern.parameters.edit().agateTurbulence = 1.0;
         if (!pattern.warps.turbulence) pattern.warps.turbulence = Turbulence{};
         return 0;
     case Keyword::Marble: case Keyword::Wood:
@@ -229,77 +230,81 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
         return 0;
     case Keyword::Spiral1: case Keyword::Spiral2:
         pattern.kind = keyword == Keyword::Spiral1 ? PatternKind::Spiral1 : PatternKind::Spiral2;
-        pattern.arms = int(parseFloat());
+        pattern.parameters.edit().arms = int(parseFloat());
         pattern.wave = WaveType::Triangle;
         return 0;
     case Keyword::Gradient: {
         pattern.kind = PatternKind::Gradient;
         const glm::dvec3 v = parseVector();
-        pattern.gradient = glm::length(v) > 0 ? glm::normalize(v) : v;
+        pattern.parameters.edit().gradient = glm::length(v) > 0 ? glm::normalize(v) : v;
         return 0;
     }
     case Keyword::Mandel:
         pattern.kind = PatternKind::Mandel;
-        pattern.fractal = FractalParameters{};
-        pattern.fractal.iterations = int(parseFloat());
+        pattern.parameters.edit().fractal = FractalParameters{.iterations = int(parseFloat())};
         return 0;
-    case Keyword::Julia:
+    case Keyword::Julia: {
         pattern.kind = PatternKind::Julia;
-        pattern.fractal = FractalParameters{};
-        pattern.fractal.juliaCoordinate = glm::dvec2(parseVector());
+        FractalParameters& fractal = pattern.parameters.edit().fractal;
+        fractal = FractalParameters{};
+        fractal.juliaCoordinate = glm::dvec2(parseVector());
         acceptComma();
-        pattern.fractal.iterations = int(parseFloat());
+        fractal.iterations = int(parseFloat());
         return 0;
+    }
     case Keyword::Magnet: {
         pattern.kind = PatternKind::Magnet;
-        pattern.fractal = FractalParameters{};
-        pattern.fractal.exponent = 0;
+        FractalParameters& fractal = pattern.parameters.edit().fractal;
+        fractal = FractalParameters{};
+        fractal.exponent = 0;
         const Token typeToken = peek();
-        pattern.fractal.magnetType = int(parseFloat());
+        fractal.magnetType = int(parseFloat());
         const Token form = take();
         if (form.is(Keyword::Mandel)) {
-            if (pattern.fractal.magnetType != 1 && pattern.fractal.magnetType != 2)
+            if (fractal.magnetType != 1 && fractal.magnetType != 2)
                 throw SceneError(typeToken.location, "invalid magnet-mandel pattern type; valid types are 1 and 2");
         } else if (form.is(Keyword::Julia)) {
-            if (pattern.fractal.magnetType != 1 && pattern.fractal.magnetType != 2)
+            if (fractal.magnetType != 1 && fractal.magnetType != 2)
                 throw SceneError(typeToken.location, "invalid magnet-julia pattern type; valid types are 1 and 2");
-            pattern.fractal.magnetJulia = true;
-            pattern.fractal.juliaCoordinate = glm::dvec2(parseVector());
+            fractal.magnetJulia = true;
+            fractal.juliaCoordinate = glm::dvec2(parseVector());
             acceptComma();
         } else {
             throw SceneError(form.location, "invalid magnet pattern; valid types are 'mandel' and 'julia'");
         }
-        pattern.fractal.iterations = int(parseFloat());
+        fractal.iterations = int(parseFloat());
         return 0;
     }
     case Keyword::Crackle:
         pattern.kind = PatternKind::Crackle;
-        pattern.crackle = CrackleParameters{};
+        pattern.parameters.edit().crackle = CrackleParameters{};
         return 0;
-    case Keyword::Quilted:
+    case Keyword::Quilted: {
         pattern.kind = PatternKind::Quilted;
-        pattern.control0 = pattern.control1 = 1.0;
+        PatternParameters& parameters = pattern.parameters.edit();
+        parameters.control0 = parameters.control1 = 1.0;
         pattern.frequency = 0.0;
         return 0;
+    }
     case Keyword::Facets:
         if (context != PatternContext::Normal) onlyIn(token, "normal");
         pattern.kind = PatternKind::Facets;
-        pattern.facets = FacetsParameters{};
+        pattern.parameters.edit().facets = FacetsParameters{};
         return 0;
     case Keyword::Tiling: {
         pattern.kind = PatternKind::Tiling;
-        pattern.tilingNumber = int(parseFloat());
+        pattern.parameters.edit().tilingNumber = int(parseFloat());
         return 0;
     }
     case Keyword::Pavement:
         pattern.kind = PatternKind::Pavement;
-        pattern.pavement = PavementParameters{};
+        pattern.parameters.edit().pavement = PavementParameters{};
         return 0;
     case Keyword::Slope: parseSlopePattern(pattern); return 0;
     case Keyword::Function:
         pattern.kind = PatternKind::Function;
         tokens_.unget(Token(token));
-        pattern.function = parseFloatFunction();
+        pattern.parameters.edit().function = parseFloatFunction();
         return 0;
     case Keyword::PigmentPattern: {
         expect(TokenKind::LeftBrace, "after 'pigment_pattern'");
@@ -307,7 +312,7 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
         parsePigmentBody(inner, PatternContext::Pigment);
         expect(TokenKind::RightBrace, "to close the pigment_pattern");
         pattern.kind = PatternKind::PigmentPattern;
-        pattern.pigment = std::make_shared<const Pigment>(std::move(inner));
+        pattern.parameters.edit().pigment = std::make_shared<const Pigment>(std::move(inner));
         return 0;
     }
     case Keyword::Object: {
@@ -325,7 +330,7 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
             unexpected(peek(), "an object or object identifier");
         }
         pattern.kind = PatternKind::Object;
-        pattern.object = std::make_shared<const SceneObject>(std::move(object));
+        pattern.parameters.edit().object = std::make_shared<const SceneObject>(std::move(object));
         pattern.frequency = 0.0;
         return 2;
     }
@@ -333,34 +338,37 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
         if (context != PatternContext::Pigment) onlyIn(token, "pigment");
         pattern.kind = PatternKind::ImageMap;
         pattern.frequency = 0.0;
-        parseImageMapBlock(pattern.image, token, nullptr);
+        parseImageMapBlock(pattern.parameters.edit().image, token, nullptr);
         return 0;
-    case Keyword::BumpMap:
+    case Keyword::BumpMap: {
         if (context != PatternContext::Normal) onlyIn(token, "normal");
         pattern.kind = PatternKind::BumpMap;
         pattern.frequency = 0.0;
+        ImageMap& image = pattern.parameters.edit().image;
+        image = ImageMap{};
         // bump_size inside the block sets the normal's amount.
-        pattern.image = ImageMap{};
-        parseImageMapBlock(pattern.image, token, normal ? &normal->amount : nullptr);
-        attachPaletteIndices(pattern.image);
+        parseImageMapBlock(image, token, normal ? &normal->amount : nullptr);
+        attachPaletteIndices(image);
         return 0;
+    }
     case Keyword::ImagePattern:
         pattern.kind = PatternKind::ImagePattern;
         pattern.frequency = 0.0;
-        parseImageMapBlock(pattern.image, token, nullptr);
+        parseImageMapBlock(pattern.parameters.edit().image, token, nullptr);
         return 0;
     case Keyword::DensityFile: {
         pattern.kind = PatternKind::DensityFile;
         const Token df3 = take();
         if (!df3.is(Keyword::Df3)) unexpected(df3, "'df3' after 'density_file'");
         const Token name = peek();
-        pattern.densityFile = parseString();
+        PatternParameters& parameters = pattern.parameters.edit();
+        parameters.densityFile = parseString();
         // Read now, as POV-Ray does.
-        const std::filesystem::path path = tokens_.resolve(pattern.densityFile);
+        const std::filesystem::path path = tokens_.resolve(parameters.densityFile);
         std::ifstream file(path, std::ios::binary);
         if (path.empty() || !file) throw SceneError(name.location, "cannot read media density file");
-        pattern.densityGrid = readDensityGrid(file);
-        if (!pattern.densityGrid) throw SceneError(name.location, "invalid density file size");
+        parameters.densityGrid = readDensityGrid(file);
+        if (!parameters.densityGrid) throw SceneError(name.location, "invalid density file size");
         return 0;
     }
     case Keyword::UvMapping:
@@ -381,7 +389,7 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
 // slope V | slope { [point_at] V [, LOW, HIGH] [altitude V [, LOW, HIGH]] }
 void Parser::parseSlopePattern(Pattern& pattern) {
     pattern.kind = PatternKind::Slope;
-    SlopeParameters& slope = pattern.slope;
+    SlopeParameters& slope = pattern.parameters.edit().slope;
     slope = SlopeParameters{};
     if (!accept(TokenKind::LeftBrace)) {
         slope.slope = parseVector();
@@ -416,6 +424,8 @@ bool Parser::parsePatternModifier(Pattern& pattern, Normal* normal) {
         if (!pattern.warps.turbulence) pattern.warps.turbulence = Turbulence{};
         return *pattern.warps.turbulence;
     };
+    // Only the modifiers of particular kinds change the pattern's parameters (and so unshare them).
+    auto parameters = [&]() -> PatternParameters& { return pattern.parameters.edit(); };
     const PatternKind kind = pattern.kind;
     switch (next.keyword) {
     case Keyword::Accuracy: case Keyword::BumpSize: case Keyword::Solid: case Keyword::Exterior:
@@ -442,13 +452,14 @@ bool Parser::parsePatternModifier(Pattern& pattern, Normal* normal) {
         break;
     case Keyword::Solid:
         if (kind != PatternKind::Crackle) onlyIn(token, "crackle");
-        pattern.crackle.solid = true;
+        parameters().crackle.solid = true;
         break;
     case Keyword::Exterior: case Keyword::Interior: {
         if (!isFractal(kind) && kind != PatternKind::Pavement) onlyIn(token, "mandel, julia, magnet or pavement");
         const bool exterior = token.is(Keyword::Exterior);
         if (kind == PatternKind::Pavement) {
-            (exterior ? pattern.pavement.exterior : pattern.pavement.interior) = int(parseFloat());
+            PavementParameters& pavement = parameters().pavement;
+            (exterior ? pavement.exterior : pavement.interior) = int(parseFloat());
             break;
         }
         const Token value = peek();
@@ -458,44 +469,45 @@ bool Parser::parsePatternModifier(Pattern& pattern, Normal* normal) {
                                                       : "invalid fractal pattern interior type; valid types are 0 to 6");
         acceptComma();
         const double factor = parseFloat();
-        if (exterior) pattern.fractal.exteriorType = type, pattern.fractal.exteriorFactor = factor;
-        else pattern.fractal.interiorType = type, pattern.fractal.interiorFactor = factor;
+        FractalParameters& fractal = parameters().fractal;
+        if (exterior) fractal.exteriorType = type, fractal.exteriorFactor = factor;
+        else fractal.interiorType = type, fractal.interiorFactor = factor;
         break;
     }
     case Keyword::Exponent: {
         if (kind != PatternKind::Mandel && kind != PatternKind::Julia) onlyIn(token, "mandel or julia");
         const int exponent = int(parseFloat());
         if (exponent >= 2 && exponent <= 33) {
-            pattern.fractal.exponent = exponent;
+            parameters().fractal.exponent = exponent;
         } else {
-            pattern.fractal.exponent = 2;
+            parameters().fractal.exponent = 2;
             warn(token.location, "invalid fractal pattern exponent; supported exponents are 2 to 33, using 2");
         }
         break;
     }
     case Keyword::Coords:
         if (kind != PatternKind::Facets) onlyIn(token, "facets");
-        pattern.facets.coords = parseFloat();
+        parameters().facets.coords = parseFloat();
         break;
     case Keyword::Size:
         if (kind != PatternKind::Facets) onlyIn(token, "facets");
-        pattern.facets.size = parseFloat();
+        parameters().facets.size = parseFloat();
         break;
     case Keyword::Metric: {
         // A vector, of which only x counts, for older scenes' sake.
         if (kind != PatternKind::Facets && kind != PatternKind::Crackle) onlyIn(token, "facets or crackle");
         const double metric = parseVector().x;
-        (kind == PatternKind::Facets ? pattern.facets.metric : pattern.crackle.metric) = metric;
+        (kind == PatternKind::Facets ? parameters().facets.metric : parameters().crackle.metric) = metric;
         break;
     }
     case Keyword::Form:
-        if (kind == PatternKind::Crackle) pattern.crackle.form = parseVector();
-        else if (kind == PatternKind::Pavement) pattern.pavement.form = int(parseFloat());
+        if (kind == PatternKind::Crackle) parameters().crackle.form = parseVector();
+        else if (kind == PatternKind::Pavement) parameters().pavement.form = int(parseFloat());
         else onlyIn(token, "crackle or pavement");
         break;
     case Keyword::Offset:
         if (kind != PatternKind::Crackle) onlyIn(token, "crackle");
-        pattern.crackle.offset = parseFloat();
+        parameters().crackle.offset = parseFloat();
         break;
     case Keyword::Turbulence: turbulence().amount = parseVector(); break;
     case Keyword::Octaves: turbulence().octaves = std::clamp(int(parseFloat()), 1, 10); break;
@@ -521,36 +533,36 @@ bool Parser::parsePatternModifier(Pattern& pattern, Normal* normal) {
     }
     case Keyword::AgateTurb:
         if (kind != PatternKind::Agate) notWith(token, "non-agate");
-        pattern.agateTurbulence = parseFloat();
+        parameters().agateTurbulence = parseFloat();
         turbulence();
         break;
     case Keyword::BrickSize:
         if (kind != PatternKind::Brick) notWith(token, "non-brick");
-        pattern.brick.size = parseVector();
+        parameters().brick.size = parseVector();
         break;
     case Keyword::Mortar:
         if (kind != PatternKind::Brick) notWith(token, "non-brick");
-        pattern.brick.mortar = parseFloat();
+        parameters().brick.mortar = parseFloat();
         break;
     case Keyword::Interpolate:
         if (kind != PatternKind::DensityFile) notWith(token, "non-density_file");
-        pattern.densityInterpolation = int(parseFloat());
+        parameters().densityInterpolation = int(parseFloat());
         break;
     case Keyword::NumberOfSides:
         if (kind != PatternKind::Pavement) onlyIn(token, "pavement");
-        pattern.pavement.sides = int(parseFloat());
+        parameters().pavement.sides = int(parseFloat());
         break;
     case Keyword::NumberOfTiles:
         if (kind != PatternKind::Pavement) onlyIn(token, "pavement");
-        pattern.pavement.tiles = int(parseFloat());
+        parameters().pavement.tiles = int(parseFloat());
         break;
     case Keyword::Pattern:
         if (kind != PatternKind::Pavement) onlyIn(token, "pavement");
-        pattern.pavement.pattern = int(parseFloat());
+        parameters().pavement.pattern = int(parseFloat());
         break;
     case Keyword::Control0: case Keyword::Control1:
         if (kind != PatternKind::Quilted) notWith(token, "this pattern");
-        (token.is(Keyword::Control0) ? pattern.control0 : pattern.control1) = parseFloat();
+        (token.is(Keyword::Control0) ? parameters().control0 : parameters().control1) = parseFloat();
         break;
     case Keyword::Warp: parseWarp(pattern.warps); break;
     case Keyword::NoBumpScale: pattern.noBumpScale = true; break;
@@ -562,10 +574,11 @@ bool Parser::parsePatternModifier(Pattern& pattern, Normal* normal) {
 // The checks POV-Ray makes once a pattern's modifiers are read.
 void Parser::checkPattern(const Pattern& pattern, SourceLocation where, bool hasMap) {
     if (pattern.kind == PatternKind::Average && !hasMap) throw SceneError(where, "average must have map");
-    if (pattern.kind == PatternKind::Tiling && (pattern.tilingNumber < 1 || pattern.tilingNumber > 27))
+    const int tilingNumber = pattern.parameters->tilingNumber;
+    if (pattern.kind == PatternKind::Tiling && (tilingNumber < 1 || tilingNumber > 27))
         throw SceneError(where, "tiling number must be between 1 and 27");
     if (pattern.kind == PatternKind::Pavement) {
-        const PavementParameters& p = pattern.pavement;
+        const PavementParameters& p = pattern.parameters->pavement;
         static constexpr int most3[] = {1, 1, 1, 3, 4, 12}, most4[] = {1, 1, 2, 5, 12, 35}, most6[] = {1, 1, 3, 7, 22};
         const int* most = p.sides == 3 ? most3 : p.sides == 4 ? most4 : p.sides == 6 ? most6 : nullptr;
         const int tiles = p.sides == 6 ? 5 : 6;
@@ -1440,7 +1453,7 @@ Texture Parser::parseMaterialMap() {
     expect(TokenKind::LeftBrace, "after 'material_map'");
     Texture texture;
     texture.pattern.kind = PatternKind::MaterialMap;
-    ImageMap& image = texture.pattern.image;
+    ImageMap& image = texture.pattern.parameters.edit().image;
     parseImageFile(image);
     image.use = ImageMap::Use::Index;
     attachPaletteIndices(image);

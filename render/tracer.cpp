@@ -93,8 +93,8 @@ TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, const Surf
         return blend;
     }
     if (texture.pattern.kind == PatternKind::MaterialMap) {
-        if (texture.pattern.image.picture)
-            blend.current = entries[std::size_t(materialIndex(texture.pattern.image, local)) % entries.size()].item.get();
+        if (texture.pattern.parameters->image.picture)
+            blend.current = entries[std::size_t(materialIndex(texture.pattern.parameters->image, local)) % entries.size()].item.get();
         else
             blend.current = entries.front().item.get();
         return blend;

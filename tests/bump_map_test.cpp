@@ -17,8 +17,8 @@ Normal bumpMapOfRamp(const std::string& fileType, double step) {
         for (int x = 0; x < 5; ++x) picture->at(x, y) = glm::vec4(glm::vec3(float(0.2 + step * x)), 1);
     Normal normal;
     normal.pattern = makePattern(PatternKind::BumpMap);
-    normal.pattern.image.fileType = fileType;
-    normal.pattern.image.picture = picture;
+    normal.pattern.parameters.edit().image.fileType = fileType;
+    normal.pattern.parameters.edit().image.picture = picture;
     normal.amount = 2.0;
     return normal;
 }
@@ -40,7 +40,7 @@ TEST(BumpMap, TakesAPngPictureAsItsFileValues) {
 TEST(BumpMap, DecodesByTheGammaTheSceneNames) {
     // gamma 2: the greys 0.3, 0.4, 0.5 around column 2 become 0.09, 0.16, 0.25; heights twice those.
     Normal normal = bumpMapOfRamp("png", 0.1);
-    normal.pattern.image.gamma = 2.0;
+    normal.pattern.parameters.edit().image.gamma = 2.0;
     const glm::dvec3 centre(0, 0.32, 0), left(-1, 0.18, 1), right(1, 0.5, 1);
     const glm::dvec3 bump = glm::normalize(glm::cross(right - left, centre - left));
     const glm::dvec3 bent = perturbedNormal(normal, {0.5, 0.5, 0}, {0, 0, -1}, LookupSettings{});
@@ -53,10 +53,10 @@ TEST(BumpMap, UseIndexTakesThePaletteIndicesAsHeights) {
     Normal normal = bumpMapOfRamp("png", 0.0);
     std::vector<std::uint8_t> indices(25);
     for (int i = 0; i < 25; ++i) indices[i] = std::uint8_t(3 * (i % 5));
-    normal.pattern.image.paletteIndices = std::make_shared<const std::vector<std::uint8_t>>(indices);
+    normal.pattern.parameters.edit().image.paletteIndices = std::make_shared<const std::vector<std::uint8_t>>(indices);
     normal.amount = 0.1;
     expectNear(perturbedNormal(normal, {0.5, 0.5, 0}, {0, 0, -1}, LookupSettings{}), {0, 0, -1});  // use_color
-    normal.pattern.image.use = ImageMap::Use::Index;
+    normal.pattern.parameters.edit().image.use = ImageMap::Use::Index;
     expectNear(perturbedNormal(normal, {0.5, 0.5, 0}, {0, 0, -1}, LookupSettings{}),
                glm::normalize(glm::dvec3(-0.3, 0, -1)));
 }

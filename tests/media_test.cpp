@@ -82,7 +82,7 @@ TEST(Media, DensitySamplesStopShortOfTheIntervalsEnd) {
     media.emission = glm::dvec3(1.0);
     Pigment density;
     density.pattern = makePattern(PatternKind::Gradient);
-    density.pattern.gradient = {0, 0, 1};
+    density.pattern.parameters.edit().gradient = {0, 0, 1};
     density.map = ColorMap{{{0.0, Color{glm::dvec3(0.0)}}, {0.699, Color{glm::dvec3(0.0)}}, {0.701, Color{glm::dvec3(1.0)}},
                             {1.0, Color{glm::dvec3(1.0)}}}};
     media.densities.push_back(density);
@@ -96,7 +96,7 @@ TEST(Media, DensityMapPicksDensitiesAsAPigmentMapPicksPigments) {
     media.emission = glm::dvec3(0.5);
     Pigment density;
     density.pattern = makePattern(PatternKind::Gradient);
-    density.pattern.gradient = {1, 0, 0};
+    density.pattern.parameters.edit().gradient = {1, 0, 0};
     auto plain = [](double d) {
         auto p = std::make_shared<Pigment>();
         p->color = Color{glm::dvec3(d)};

@@ -15,7 +15,7 @@ TEST(NormalPerturbation, SlopeOfALinearPatternTiltsAgainstItsGradient) {
     // slope as 4/3 * accuracy * gradient; POV-Ray scales that by -5 * bump size * 0.02 / accuracy.
     Normal normal;
     normal.pattern = makePattern(PatternKind::Gradient);
-    normal.pattern.gradient = {1, 0, 0};
+    normal.pattern.parameters.edit().gradient = {1, 0, 0};
     normal.amount = 0.5;
     const glm::dvec3 bent = perturbedNormal(normal, {0.5, 0, 0}, {0, 0, -1}, LookupSettings{});
     const glm::dvec3 expected = glm::normalize(glm::dvec3(-0.5 * 5.0 * 0.02 * 4.0 / 3.0, 0, -1));
@@ -31,8 +31,8 @@ Normal bumpMapOfRamp(double step) {
         for (int x = 0; x < 5; ++x) picture->at(x, y) = glm::vec4(glm::vec3(float(0.2 + step * x)), 1);
     Normal normal;
     normal.pattern = makePattern(PatternKind::BumpMap);
-    normal.pattern.image.fileType = "ppm";  // linear: the values are the heights
-    normal.pattern.image.picture = picture;
+    normal.pattern.parameters.edit().image.fileType = "ppm";  // linear: the values are the heights
+    normal.pattern.parameters.edit().image.picture = picture;
     normal.amount = 2.0;
     return normal;
 }
@@ -66,7 +66,7 @@ TEST(NormalPerturbation, ScaledPatternsScaleTheirSlopes) {
     // The same gradient stretched twice along x rises half as fast: half the tilt.
     Normal normal;
     normal.pattern = makePattern(PatternKind::Gradient);
-    normal.pattern.gradient = {1, 0, 0};
+    normal.pattern.parameters.edit().gradient = {1, 0, 0};
     normal.pattern.warps.warps.push_back(TransformWarp{Transform::scaling({2, 1, 1})});
     const glm::dvec3 bent = perturbedNormal(normal, {1.0, 0, 0}, {0, 0, -1}, LookupSettings{});
     const glm::dvec3 expected = glm::normalize(glm::dvec3(-0.5 * 5.0 * 0.02 * 4.0 / 3.0 / 2.0, 0, -1));

@@ -117,7 +117,7 @@ TEST(PatternValue, SurfacePatternsReadTheSurface) {
     EXPECT_DOUBLE_EQ(patternValue(aoi, glm::dvec3(0.0), {}, &grazing), 0.5);
     EXPECT_DOUBLE_EQ(patternValue(aoi, glm::dvec3(0.0)), 0.0);  // no surface: 0, as in POV-Ray
     Pattern slope = makePattern(PatternKind::Slope);
-    slope.slope.slope = glm::dvec3(0, 1, 0);
+    slope.parameters.edit().slope.slope = glm::dvec3(0, 1, 0);
     slope.frequency = 0.0;
     EXPECT_DOUBLE_EQ(patternValue(slope, glm::dvec3(0.0), {}, &grazing), 1.0 - 1e-10);  // facing up: the top
 }
@@ -133,14 +133,14 @@ TEST(PatternValue, AoiIsTheAngleToTheRayOverPi) {
 TEST(PatternValue, SlopeWithAltitudeSharesByTheDirectionsLengths) {
     Pattern slope = makePattern(PatternKind::Slope);
     slope.frequency = 0.0;
-    slope.slope.slope = glm::dvec3(0, 1, 0);     // length 1: a third of the value
-    slope.slope.altitude = glm::dvec3(0, 2, 0);  // length 2: two thirds
+    slope.parameters.edit().slope.slope = glm::dvec3(0, 1, 0);     // length 1: a third of the value
+    slope.parameters.edit().slope.altitude = glm::dvec3(0, 2, 0);  // length 2: two thirds
     // A vertical wall: the normal is level, half way up the slope's range.
     const SurfacePoint wall{glm::dvec3(0.0), glm::dvec3(1, 0, 0), glm::dvec3(-1, 0, 0)};
     EXPECT_NEAR(patternValue(slope, glm::dvec3(0, 0.3, 0), {}, &wall), 0.5 / 3 + 0.3 * 2 / 3, 1e-12);
     // With ranges: the slope's 0.5 within [0.25, 0.75] is 0.5; the height 0.3 within [-1, 1] is 0.65.
-    slope.slope.slopeRange = {0.25, 0.75};
-    slope.slope.altitudeRange = {-1.0, 1.0};
+    slope.parameters.edit().slope.slopeRange = {0.25, 0.75};
+    slope.parameters.edit().slope.altitudeRange = {-1.0, 1.0};
     EXPECT_NEAR(patternValue(slope, glm::dvec3(0, 0.3, 0), {}, &wall), 0.5 / 3 + 0.65 * 2 / 3, 1e-12);
 }
 

@@ -72,7 +72,7 @@ double cellsPattern(const Pattern&, const glm::dvec3& p, const PatternLookup&) {
 }
 
 double cracklePattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup& lookup) {
-    const CrackleParameters& crackle = pattern.crackle;
+    const CrackleParameters& crackle = pattern.parameters->crackle;
     const Metric metric{crackle.metric};
     // floor, not POV-Ray's FLOOR, so that the cells do not mirror about 0.
     const glm::ivec3 cube{int(std::floor(p.x - kEpsilon)), int(std::floor(p.y - kEpsilon)), int(std::floor(p.z - kEpsilon))};

@@ -36,7 +36,7 @@ const ColorMap& defaultColorMap(const Pattern& pattern) {
     case PatternKind::Brick: return brick;
     case PatternKind::Wood: return wood;
     // Only the classic exponent 2 mandel has its own map (POV-Ray's Mandel2Pattern).
-    case PatternKind::Mandel: return pattern.fractal.exponent == 2 ? mandel : gray;
+    case PatternKind::Mandel: return pattern.parameters->fractal.exponent == 2 ? mandel : gray;
     case PatternKind::Radial: return radial;
     case PatternKind::Agate: return agate;
     case PatternKind::Marble: return marble;

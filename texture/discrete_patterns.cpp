@@ -30,7 +30,7 @@ double checkerPattern(const Pattern&, const glm::dvec3& p, const PatternLookup&)
 
 // 0 in the mortar, 1 in a brick. Courses alternate, each offset by half a brick.
 double brickPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup&) {
-    const BrickParameters& parameters = pattern.brick;
+    const BrickParameters& parameters = pattern.parameters->brick;
     const double mortar = parameters.mortar - 2.0 * kEpsilon;
     const double fudge = kEpsilon + mortar;
     const glm::dvec3 q = p + fudge;

@@ -151,16 +151,16 @@ double magnetTime(const FractalParameters& f, double a, double b, double cr, dou
 }  // namespace
 
 double mandelPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup&) {
-    return escapeTime(pattern.fractal, p.x, p.y, p.x, p.y);
+    return escapeTime(pattern.parameters->fractal, p.x, p.y, p.x, p.y);
 }
 
 double juliaPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup&) {
-    const glm::dvec2& c = pattern.fractal.juliaCoordinate;
-    return escapeTime(pattern.fractal, p.x, p.y, c.x, c.y);
+    const glm::dvec2& c = pattern.parameters->fractal.juliaCoordinate;
+    return escapeTime(pattern.parameters->fractal, p.x, p.y, c.x, c.y);
 }
 
 double magnetPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup&) {
-    const FractalParameters& f = pattern.fractal;
+    const FractalParameters& f = pattern.parameters->fractal;
     if (f.magnetJulia) return magnetTime(f, p.x, p.y, f.juliaCoordinate.x, f.juliaCoordinate.y, p.x * p.x + p.y * p.y);
     return magnetTime(f, 0.0, 0.0, p.x, p.y, 10000.0);
 }

@@ -87,12 +87,12 @@ double tricubicDensity(const DensityLookup& d, const glm::dvec3& p) {
 // density_file df3: the grid's values over the unit cube, 0 outside it; `interpolate` 0 takes the
 // nearest value, 1 blends the eight around the point, 2 (and any other) the sixty-four.
 double densityFilePattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup&) {
-    const DensityGrid& grid = *pattern.densityGrid;
+    const DensityGrid& grid = *pattern.parameters->densityGrid;
     if (grid.sizeX == 0 || grid.sizeY == 0 || grid.sizeZ == 0) return 0.0;
     if (p.x < 0.0 || p.x >= 1.0 || p.y < 0.0 || p.y >= 1.0 || p.z < 0.0 || p.z >= 1.0) return 0.0;
     const DensityLookup d{grid, std::size_t(grid.sizeX), std::size_t(grid.sizeY), std::size_t(grid.sizeZ)};
     double density;
-    switch (pattern.densityInterpolation % 10) {
+    switch (pattern.parameters->densityInterpolation % 10) {
     case 0: density = nearestDensity(d, p); break;
     case 1: density = trilinearDensity(d, p); break;
     default: density = tricubicDensity(d, p); break;
@@ -104,27 +104,27 @@ double densityFilePattern(const Pattern& pattern, const glm::dvec3& p, const Pat
 double functionPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup& lookup) {
     FunctionContext context;
     context.noiseGenerator = lookup.noiseGenerator;
-    const double value = (*pattern.function)(p.x, p.y, p.z, context);
+    const double value = (*pattern.parameters->function)(p.x, p.y, p.z, context);
     return value > 1.0 ? std::fmod(value, 1.0) : value;
 }
 
 // pigment_pattern { PIGMENT }: the pigment's grey, 0 where it has no colour.
 double pigmentPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup& lookup) {
-    const std::optional<Color> color = findPigmentColor(*pattern.pigment, p, *lookup.settings, lookup.surface);
+    const std::optional<Color> color = findPigmentColor(*pattern.parameters->pigment, p, *lookup.settings, lookup.surface);
     return color ? grey(*color) : 0.0;
 }
 
 // image_pattern { ... }: the picture's grey where it covers the point, 0 outside a `once` picture.
 // A pattern's picture is data, not colour (dataLookup).
 double imagePattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup& lookup) {
-    const std::optional<Color> color = imageColor(pattern.image, p, dataLookup(pattern.image, *lookup.settings));
+    const std::optional<Color> color = imageColor(pattern.parameters->image, p, dataLookup(pattern.parameters->image, *lookup.settings));
     if (!color) return 0.0;
     return std::clamp(grey(*color), 0.0, 1.0);
 }
 
 // object { OBJECT }: 1 inside the object, 0 outside.
 double objectPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup&) {
-    return pattern.object && inside(*pattern.object, p) ? 1.0 : 0.0;
+    return pattern.parameters->object && inside(*pattern.parameters->object, p) ? 1.0 : 0.0;
 }
 
 }  // namespace povtrace

@@ -72,7 +72,7 @@ double wrinklesPattern(const Pattern&, const glm::dvec3& p, const PatternLookup&
 double agatePattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup& lookup) {
     // The parser gives every agate a classic turbulence, for its octaves, omega and lambda.
     const Turbulence t = pattern.warps.turbulence.value_or(Turbulence{});
-    const double turb = pattern.agateTurbulence * turbulence(p, parametersOf(t), lookup.noiseGenerator);
+    const double turb = pattern.parameters->agateTurbulence * turbulence(p, parametersOf(t), lookup.noiseGenerator);
     const double value = 0.5 * (cycloidal(1.3 * turb + 1.1 * p.z) + 1.0);
     if (value < 0.0) return 0.0;
     return std::pow(std::min(1.0, value), 0.77);
@@ -99,14 +99,14 @@ double spiral1Pattern(const Pattern& pattern, const glm::dvec3& p, const Pattern
     const double turb = turbulenceOffset(pattern, p, lookup.noiseGenerator);
     const double radius = std::sqrt(p.x * p.x + p.y * p.y);
     const double angle = spiralAngle(p.x, p.y, radius);
-    return p.z + radius + double(pattern.arms) * angle / kTwoPi + turb;
+    return p.z + radius + double(pattern.parameters->arms) * angle / kTwoPi + turb;
 }
 
 double spiral2Pattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup& lookup) {
     const double turb = turbulenceOffset(pattern, p, lookup.noiseGenerator);
     const double radius = std::sqrt(p.x * p.x + p.y * p.y);
     const double angle = spiralAngle(p.x, p.y, radius);
-    return triangleWave(radius) + triangleWave(p.z + radius + double(pattern.arms) * angle / kTwoPi + turb);
+    return triangleWave(radius) + triangleWave(p.z + radius + double(pattern.parameters->arms) * angle / kTwoPi + turb);
 }
 
 }  // namespace povtrace

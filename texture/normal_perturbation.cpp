@@ -57,7 +57,7 @@ glm::dvec3 wrinkles(const glm::dvec3& p) {
 // tilts the surface's, in a frame whose second axis is the surface normal and whose first lies across
 // it and the y axis.
 glm::dvec3 bumpMapped(const Normal& normal, const glm::dvec3& local, const glm::dvec3& n, const LookupSettings& scene) {
-    const ImageMap& image = normal.pattern.image;
+    const ImageMap& image = normal.pattern.parameters->image;
     const LookupSettings settings = dataLookup(image, scene);  // heights are data, not colour
     if (!image.picture || image.picture->width == 0) return n;
     const std::optional<glm::dvec2> at = imagePosition(image, local);

@@ -43,7 +43,7 @@ glm::dvec3 wavesBump(const Pattern& pattern, double amount, const glm::dvec3& p,
 glm::dvec3 quiltedBump(const Pattern& pattern, double amount, const glm::dvec3& p) {
     const glm::dvec3 offset{p.x - povFloor(p.x) - 0.5, p.y - povFloor(p.y) - 0.5, p.z - povFloor(p.z) - 0.5};
     const double length = std::sqrt(offset.x * offset.x + offset.y * offset.y + offset.z * offset.z);
-    return amount * (quiltCubic(length, pattern.control0, pattern.control1) * offset);
+    return amount * (quiltCubic(length, pattern.parameters->control0, pattern.parameters->control1) * offset);
 }
 
 }  // namespace povtrace

@@ -103,14 +103,14 @@ std::string unevaluatedPart(const Pattern& pattern) {
     if (!evaluatedElsewhere(pattern.kind) && !functionOf(pattern.kind)) return patternName(pattern.kind);
     switch (pattern.kind) {
     case PatternKind::Function:
-        if (!pattern.function) return "function";
-        if (!pattern.function->supported()) return "function patterns built on pattern or pigment functions";
+        if (!pattern.parameters->function) return "function";
+        if (!pattern.parameters->function->supported()) return "function patterns built on pattern or pigment functions";
         return {};
     case PatternKind::PigmentPattern:
-        if (!pattern.pigment) return "pigment_pattern";
-        return unevaluatedPart(*pattern.pigment);
-    case PatternKind::ImagePattern: return unevaluatedPart(pattern.image);
-    case PatternKind::DensityFile: return pattern.densityGrid ? "" : "density_file";
+        if (!pattern.parameters->pigment) return "pigment_pattern";
+        return unevaluatedPart(*pattern.parameters->pigment);
+    case PatternKind::ImagePattern: return unevaluatedPart(pattern.parameters->image);
+    case PatternKind::DensityFile: return pattern.parameters->densityGrid ? "" : "density_file";
     default: return {};
     }
 }

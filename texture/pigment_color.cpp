@@ -101,7 +101,7 @@ Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSetti
     const glm::dvec3 p = patternPoint(pattern, point);
     if (pattern.kind == PatternKind::ImageMap) {
         // Outside a `once` image the pigment is clear.
-        const std::optional<Color> color = imageColor(pattern.image, p, settings);
+        const std::optional<Color> color = imageColor(pattern.parameters->image, p, settings);
         return color ? *color : Color{glm::dvec3(1.0), 0.0, 1.0};
     }
     // What a pigment map holds is looked up at the point in this pattern's space.
@@ -134,7 +134,7 @@ Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSetti
 std::string unevaluatedPart(const Pigment& pigment) {
     if (std::string part = unevaluatedPart(pigment.pattern); !part.empty()) return part;
     if (pigment.pattern.kind == PatternKind::ImageMap)
-        if (std::string part = unevaluatedPart(pigment.pattern.image); !part.empty()) return part;
+        if (std::string part = unevaluatedPart(pigment.pattern.parameters->image); !part.empty()) return part;
     if (const auto* entries = subPigments(pigment)) {
         for (const auto& entry : *entries)
             if (entry.item)
@@ -147,7 +147,7 @@ std::optional<Color> findPigmentColor(const Pigment& pigment, const glm::dvec3& 
                                       const SurfacePoint* surface) {
     if (pigment.pattern.kind == PatternKind::ImageMap) {
         const glm::dvec3 p = patternPoint(pigment.pattern, point);
-        if (!imageColor(pigment.pattern.image, p, settings)) return std::nullopt;
+        if (!imageColor(pigment.pattern.parameters->image, p, settings)) return std::nullopt;
     }
     return colorAt(pigment, point, settings, surface);
 }

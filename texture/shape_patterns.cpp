@@ -32,7 +32,7 @@ double quiltCubic(double t, double c0, double c1) {
 }
 
 double gradientPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup&) {
-    const glm::dvec3& d = pattern.gradient;
+    const glm::dvec3& d = pattern.parameters->gradient;
     const double value = p.x * d.x + p.y * d.y + p.z * d.z;
     return value > 1.0 ? std::fmod(value, 1.0) : value;
 }
@@ -66,7 +66,7 @@ double leopardPattern(const Pattern&, const glm::dvec3& p, const PatternLookup&)
 // Each unit cube's offset from its centre, shortened along a cubic curve: soft cushions.
 double quiltedPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup&) {
     glm::dvec3 v{p.x - povFloor(p.x) - 0.5, p.y - povFloor(p.y) - 0.5, p.z - povFloor(p.z) - 0.5};
-    const double t = quiltCubic(length(v), pattern.control0, pattern.control1);
+    const double t = quiltCubic(length(v), pattern.parameters->control0, pattern.parameters->control1);
     v *= t;
     return (std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z)) / 3.0;
 }

@@ -78,7 +78,7 @@ double wrapped(double value, bool nearOne) {
 double slopePattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup& lookup) {
     if (!lookup.surface) return 0.0;
     const SurfacePoint& surface = *lookup.surface;
-    const SlopeParameters& parameters = pattern.slope;
+    const SlopeParameters& parameters = pattern.parameters->slope;
     const SlopeSetup s = setUp(parameters);
     double cosine;
     if (parameters.pointAt) {

@@ -769,7 +769,7 @@ double tilingPattern(const Pattern& pattern, const glm::dvec3& p, const PatternL
         hexagonsTriangles, squaresOffset, squareRectangles, rectanglesSquare, squaresInternal, squaresInternal5,
         squaresDouble, hexagonSquaresTriangles, hexagonSquaresTriangles6, rectanglePairs, hexagonsTrianglesRight,
         hexagonsTrianglesLeft, squaresTriangles6, dodecagonsTriangles, dodecagonsHexagons, dodecagonsHexagons5};
-    const int number = pattern.tilingNumber;
+    const int number = pattern.parameters->tilingNumber;
     if (number >= 25 && number <= 27) return penroseTiling(number, p.x, p.z);
     if (number < 1 || number > 24) return squares(p.x, p.z);
     return tilings[number - 1](p.x, p.z);
