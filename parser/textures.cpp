@@ -222,7 +222,7 @@ int Parser::parsePatternKind(Pattern& pattern, PatternContext context, Normal* n
     case Keyword::Agate:
         pattern.kind = PatternKind::Agate;
         pattern.parameters.edit().agateTurbulence = 1.0;
-        if (!pattern.warps.turbulence) pattern.warps.turbulence = Turbulence{};
+        if (!pattern.warps->turbulence) pattern.warps.edit().turbulence = Turbulence{};
         return 0;
     case Keyword::Marble: case Keyword::Wood:
         pattern.kind = keyword == Keyword::Marble ? PatternKind::Marble : PatternKind::Wood;
@@ -421,8 +421,8 @@ bool Parser::parsePatternModifier(Pattern& pattern, Normal* normal) {
     const Token& next = peek();
     if (!next.is(TokenKind::Keyword)) return false;
     auto turbulence = [&]() -> Turbulence& {
-        if (!pattern.warps.turbulence) pattern.warps.turbulence = Turbulence{};
-        return *pattern.warps.turbulence;
+        if (!pattern.warps->turbulence) pattern.warps.edit().turbulence = Turbulence{};
+        return *pattern.warps.edit().turbulence;
     };
     // Only the modifiers of particular kinds change the pattern's parameters (and so unshare them).
     auto parameters = [&]() -> PatternParameters& { return pattern.parameters.edit(); };
@@ -564,7 +564,7 @@ bool Parser::parsePatternModifier(Pattern& pattern, Normal* normal) {
         if (kind != PatternKind::Quilted) notWith(token, "this pattern");
         (token.is(Keyword::Control0) ? parameters().control0 : parameters().control1) = parseFloat();
         break;
-    case Keyword::Warp: parseWarp(pattern.warps); break;
+    case Keyword::Warp: parseWarp(pattern.warps.edit()); break;
     case Keyword::NoBumpScale: pattern.noBumpScale = true; break;
     default: break;
     }

@@ -1,6 +1,7 @@
 #pragma once
 // How a surface answers light. Defaults are POV-Ray 3.7's.
 
+#include "scene/boxed.h"
 #include "scene/color.h"
 
 #include <glm/vec3.hpp>
@@ -46,8 +47,9 @@ struct Finish {
     double crand = 0.0;
     bool conserveEnergy = false;
     Reflection reflection;
-    std::optional<Iridescence> iridescence;
-    std::optional<Subsurface> subsurface;
+    // Boxed: few finishes have them, and every texture has a finish.
+    Boxed<Iridescence> iridescence;
+    Boxed<Subsurface> subsurface;
     // ior, caustics and refraction written in a finish, as POV-Ray 3.1 scenes do; POV-Ray moves them
     // to the object's interior.
     std::optional<double> legacyIor;

@@ -13,7 +13,7 @@ namespace povtrace {
 struct Material {
     std::optional<Texture> texture;
     Boxed<Texture> interiorTexture;
-    std::optional<Interior> interior;
+    Boxed<Interior> interior;
 };
 
 }  // namespace povtrace

@@ -36,8 +36,9 @@ struct Pattern {
     // each. Read through ->, change through edit().
     CopyOnWrite<PatternParameters> parameters;
 
-    // Pattern modifiers.
-    WarpChain warps;
+    // Pattern modifiers. The warps are shared by copies too (most patterns have none, and a texture
+    // copied to many objects keeps one chain until an object's transformation moves it).
+    CopyOnWrite<WarpChain> warps;
     double frequency = 1.0;
     double phase = 0.0;
     WaveType wave = WaveType::Ramp;

@@ -3,6 +3,7 @@
 // map or a list of colours or pigments. A medium's density is a pigment too.
 
 #include "scene/blend_map.h"
+#include "scene/boxed.h"
 #include "scene/color.h"
 #include "scene/pattern.h"
 
@@ -28,7 +29,7 @@ struct Pigment {
     // Plain when the pigment is a colour. POV-Ray's default pigment is plain black.
     Pattern pattern = makePattern(PatternKind::Plain);
     Color color{glm::dvec3(0.0)};  // the plain colour
-    std::optional<Color> quickColor;
+    Boxed<Color> quickColor;  // boxed: rarely given
     // The pattern's colours. None: the pattern's default map (POV-Ray has one per pattern).
     std::variant<std::monostate, ColorMap, PigmentMap, DensityMap> map;
 

@@ -41,7 +41,7 @@ struct SceneObject {
     std::vector<SceneObject> clippedBy;
     std::vector<SceneObject> boundedBy;
     bool inverse = false;  // inside and outside swapped
-    std::optional<Interior> interior;
+    Boxed<Interior> interior;  // boxed: most objects have none
     bool noShadow = false;
     bool noImage = false;
     bool noReflection = false;

@@ -5,16 +5,16 @@ namespace povtrace {
 // Only the patterns themselves move: what a map holds is looked up at the point its owner's pattern
 // was looked up at, after that pattern's warps, so it moves with its owner already.
 
-void transformPigment(Pigment& pigment, const Transform& step) { pigment.pattern.warps.transform(step); }
+void transformPigment(Pigment& pigment, const Transform& step) { pigment.pattern.warps.edit().transform(step); }
 
-void transformNormal(Normal& normal, const Transform& step) { normal.pattern.warps.transform(step); }
+void transformNormal(Normal& normal, const Transform& step) { normal.pattern.warps.edit().transform(step); }
 
 void transformTexture(Texture& texture, const Transform& step) {
     if (texture.isPlain()) {
         transformPigment(texture.pigment, step);
         if (texture.normal) transformNormal(*texture.normal, step);
     } else {
-        texture.pattern.warps.transform(step);
+        texture.pattern.warps.edit().transform(step);
     }
     for (Texture& layer : texture.layersAbove) transformTexture(layer, step);
 }

@@ -67,7 +67,7 @@ TEST(NormalPerturbation, ScaledPatternsScaleTheirSlopes) {
     Normal normal;
     normal.pattern = makePattern(PatternKind::Gradient);
     normal.pattern.parameters.edit().gradient = {1, 0, 0};
-    normal.pattern.warps.warps.push_back(TransformWarp{Transform::scaling({2, 1, 1})});
+    normal.pattern.warps.edit().warps.push_back(TransformWarp{Transform::scaling({2, 1, 1})});
     const glm::dvec3 bent = perturbedNormal(normal, {1.0, 0, 0}, {0, 0, -1}, LookupSettings{});
     const glm::dvec3 expected = glm::normalize(glm::dvec3(-0.5 * 5.0 * 0.02 * 4.0 / 3.0 / 2.0, 0, -1));
     EXPECT_NEAR(bent.x, expected.x, 1e-7);

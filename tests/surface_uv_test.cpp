@@ -108,9 +108,9 @@ TEST(SurfaceUv, UvMappedObjectsKeepTheirTexturesInPlace) {
     // Later transformations move the surface and its uv, not the texture looked up at <u, v, 0>.
     const Scene scene = parse("box { 0, 1 uv_mapping pigment { gradient x } translate <3, 0, 0> scale 2 }");
     const Pigment& pigment = scene.objects.at(0).texture->top().pigment;
-    EXPECT_TRUE(pigment.pattern.warps.warps.empty());
+    EXPECT_TRUE(pigment.pattern.warps->warps.empty());
     const Scene moved = parse("box { 0, 1 pigment { gradient x } translate <3, 0, 0> }");
-    EXPECT_FALSE(moved.objects.at(0).texture->top().pigment.pattern.warps.warps.empty());
+    EXPECT_FALSE(moved.objects.at(0).texture->top().pigment.pattern.warps->warps.empty());
 }
 
 TEST(SurfaceUv, UvMappingPigmentLooksItsItemUpAtUv) {

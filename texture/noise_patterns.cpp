@@ -17,7 +17,7 @@ TurbulenceParameters parametersOf(const Turbulence& t) { return {t.octaves, t.la
 
 // The classic turbulence's scalar sum along x, or 0 without one: what marble and the spirals add.
 double turbulenceOffset(const Pattern& pattern, const glm::dvec3& p, int generator) {
-    const std::optional<Turbulence>& t = pattern.warps.turbulence;
+    const std::optional<Turbulence>& t = pattern.warps->turbulence;
     if (!t) return 0.0;
     return t->amount.x * turbulence(p, parametersOf(*t), generator);
 }
@@ -71,7 +71,7 @@ double wrinklesPattern(const Pattern&, const glm::dvec3& p, const PatternLookup&
 
 double agatePattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup& lookup) {
     // The parser gives every agate a classic turbulence, for its octaves, omega and lambda.
-    const Turbulence t = pattern.warps.turbulence.value_or(Turbulence{});
+    const Turbulence t = pattern.warps->turbulence.value_or(Turbulence{});
     const double turb = pattern.parameters->agateTurbulence * turbulence(p, parametersOf(t), lookup.noiseGenerator);
     const double value = 0.5 * (cycloidal(1.3 * turb + 1.1 * p.z) + 1.0);
     if (value < 0.0) return 0.0;
@@ -85,7 +85,7 @@ double marblePattern(const Pattern& pattern, const glm::dvec3& p, const PatternL
 // Rings about the z axis; turbulence makes them wave, through the vector noise.
 double woodPattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup&) {
     double x = 0.0, y = 0.0;
-    if (const std::optional<Turbulence>& t = pattern.warps.turbulence) {
+    if (const std::optional<Turbulence>& t = pattern.warps->turbulence) {
         const glm::dvec3 d = dturbulence(p, parametersOf(*t));
         x = cycloidal((p.x + d.x) * t->amount.x);
         y = cycloidal((p.y + d.y) * t->amount.y);

@@ -123,13 +123,13 @@ bool readsSurface(PatternKind kind) { return kind == PatternKind::Slope || kind 
 // their size.
 glm::dvec3 intoPatternSpace(const Pattern& pattern, glm::dvec3 n) {
     if (!pattern.noBumpScale) n = glm::normalize(n);
-    for (auto warp = pattern.warps.warps.rbegin(); warp != pattern.warps.warps.rend(); ++warp)
+    for (auto warp = pattern.warps->warps.rbegin(); warp != pattern.warps->warps.rend(); ++warp)
         if (const auto* t = std::get_if<TransformWarp>(&*warp)) n = glm::transpose(glm::dmat3(t->transform.matrix)) * n;
     return pattern.noBumpScale ? n : glm::normalize(n);
 }
 
 glm::dvec3 outOfPatternSpace(const Pattern& pattern, glm::dvec3 n) {
-    for (const auto& warp : pattern.warps.warps)
+    for (const auto& warp : pattern.warps->warps)
         if (const auto* t = std::get_if<TransformWarp>(&warp)) n = glm::transpose(glm::dmat3(t->transform.inverse)) * n;
     return glm::normalize(n);
 }
