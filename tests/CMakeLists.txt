@@ -17,6 +17,7 @@ add_executable(povtrace_unit_tests
   height_grid_test.cpp
   finish_terms_test.cpp
   pattern_test.cpp
+  pattern_sharing_test.cpp
   normal_perturbation_test.cpp
   bump_map_test.cpp
   png_indices_test.cpp

@@ -117,7 +117,8 @@ double pigmentPattern(const Pattern& pattern, const glm::dvec3& p, const Pattern
 // image_pattern { ... }: the picture's grey where it covers the point, 0 outside a `once` picture.
 // A pattern's picture is data, not colour (dataLookup).
 double imagePattern(const Pattern& pattern, const glm::dvec3& p, const PatternLookup& lookup) {
-    const std::optional<Color> color = imageColor(pattern.parameters->image, p, dataLookup(pattern.parameters->image, *lookup.settings));
+    const ImageMap& image = pattern.parameters->image;
+    const std::optional<Color> color = imageColor(image, p, dataLookup(image, *lookup.settings));
     if (!color) return 0.0;
     return std::clamp(grey(*color), 0.0, 1.0);
 }

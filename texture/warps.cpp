@@ -174,9 +174,9 @@ bool movedByClassicTurbulence(PatternKind kind) {
 
 glm::dvec3 patternPoint(const Pattern& pattern, const glm::dvec3& point) {
     WarpVisitor visitor{point};
-    for (auto warp = pattern.warps->warps.rbegin(); warp != pattern.warps->warps.rend(); ++warp) std::visit(visitor, *warp);
-    if (pattern.warps->turbulence && movedByClassicTurbulence(pattern.kind))
-        visitor.p = turbulent(visitor.p, *pattern.warps->turbulence);
+    const WarpChain& chain = *pattern.warps;
+    for (auto warp = chain.warps.rbegin(); warp != chain.warps.rend(); ++warp) std::visit(visitor, *warp);
+    if (chain.turbulence && movedByClassicTurbulence(pattern.kind)) visitor.p = turbulent(visitor.p, *chain.turbulence);
     glm::dvec3 p = visitor.p;
     for (int i = 0; i < 3; ++i) p[i] = std::clamp(p[i], -kCoordinateLimit, kCoordinateLimit);
     return p;
