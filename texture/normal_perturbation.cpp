@@ -57,7 +57,7 @@ glm::dvec3 wrinkles(const glm::dvec3& p) {
 // tilts the surface's, in a frame whose second axis is the surface normal and whose first lies across
 // it and the y axis.
 glm::dvec3 bumpMapped(const Normal& normal, const glm::dvec3& local, const glm::dvec3& n, const LookupSettings& scene) {
-    const ImageMap& image = normal.pattern.image;
+    const ImageMap& image = normal.pattern.parameters->image;
     const LookupSettings settings = dataLookup(image, scene);  // heights are data, not colour
     if (!image.picture || image.picture->width == 0) return n;
     const std::optional<glm::dvec2> at = imagePosition(image, local);
@@ -123,13 +123,13 @@ bool readsSurface(PatternKind kind) { return kind == PatternKind::Slope || kind 
 // their size.
 glm::dvec3 intoPatternSpace(const Pattern& pattern, glm::dvec3 n) {
     if (!pattern.noBumpScale) n = glm::normalize(n);
-    for (auto warp = pattern.warps.warps.rbegin(); warp != pattern.warps.warps.rend(); ++warp)
+    for (auto warp = pattern.warps->warps.rbegin(); warp != pattern.warps->warps.rend(); ++warp)
         if (const auto* t = std::get_if<TransformWarp>(&*warp)) n = glm::transpose(glm::dmat3(t->transform.matrix)) * n;
     return pattern.noBumpScale ? n : glm::normalize(n);
 }
 
 glm::dvec3 outOfPatternSpace(const Pattern& pattern, glm::dvec3 n) {
-    for (const auto& warp : pattern.warps.warps)
+    for (const auto& warp : pattern.warps->warps)
         if (const auto* t = std::get_if<TransformWarp>(&warp)) n = glm::transpose(glm::dmat3(t->transform.inverse)) * n;
     return glm::normalize(n);
 }
