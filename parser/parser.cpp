@@ -657,7 +657,7 @@ void Parser::parseGlobalSettings() {
             break;
         case Keyword::HfGray16: if (beginsFloat(peekOperator())) parseExpression(); break;
         case Keyword::Charset: utf8Charset_ = take().is(Keyword::Utf8); break;
-        case Keyword::Radiosity:
+        case Keyword::Radiosity: parseRadiositySettings(token); break;
         case Keyword::Photons:
         case Keyword::Subsurface: skipBlock(token); break;
         default: reject(token, "a global setting or '}'");

@@ -82,6 +82,7 @@ private:
     SkySphere parseSkySphere();
     bool nextIsColor();  // a colour keyword, or an identifier naming a colour
     void parseGlobalSettings();
+    void parseRadiositySettings(const Token& keyword);  // radiosity_settings.cpp
     bool beginsObject(const Token& token) const;
     // Where POV-Ray reads "an object" (a statement, looks_like, clipped_by, a CSG's child), the name of
     // a declared object will do as well as `object { Name }`.

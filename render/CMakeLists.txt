@@ -16,6 +16,10 @@ add_library(povtrace_render STATIC
   gamma.cpp
   jitter.cpp
   renderer.cpp
+  radiosity.cpp
+  radiosity_cache.cpp
+  radiosity_directions.cpp
+  radiosity_pretrace.cpp
 )
 target_include_directories(povtrace_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povtrace_render PUBLIC povtrace_scene povtrace_geometry povtrace_texture povtrace_image TBB::tbb)

@@ -3,6 +3,7 @@
 #include "render/camera_rays.h"
 #include "render/gamma.h"
 #include "render/jitter.h"
+#include "render/radiosity_pretrace.h"
 #include "render/tracer.h"
 
 #include <glm/common.hpp>
@@ -80,6 +81,20 @@ public:
     }
 
     void describeIndex(RenderReport& report) const { tracer_.describeIndex(report.objects, report.unboundedObjects, report.tree); }
+
+    // Radiosity's pretrace over `region`, on this thread; then the cache is ready for the blocks.
+    void pretraceRadiosity(const PixelRegion& region) const {
+        Radiosity* radiosity = tracer_.radiosity();
+        if (!radiosity) return;
+        radiosity->beginPretrace();
+        forEachPretracePosition(radiosity->settings(), settings_.width, settings_.height, region.startColumn,
+                                region.startRow, region.endColumn, region.endRow, kBlockSize,
+                                [&](double x, double y) { trace(x, y); });
+        radiosity->beginFinal();
+    }
+    void beginBlock() const {
+        if (const Radiosity* radiosity = tracer_.radiosity()) radiosity->beginBlock();
+    }
 
 private:
     // POV-Ray's pixel coordinates: an integer (x, y) is the centre of that pixel.
@@ -277,6 +292,7 @@ Image render(const Scene& scene, const RenderSettings& settings, RenderReport* r
     const PixelRegion region = clippedRegion(settings);
     const BlockRenderer renderer(scene, settings, gamma);
     const auto traceStart = Clock::now();
+    renderer.pretraceRadiosity(region);
 
     std::vector<Block> blocks;
     for (int top = region.startRow; top < region.endRow; top += kBlockSize)
@@ -293,6 +309,7 @@ Image render(const Scene& scene, const RenderSettings& settings, RenderReport* r
         // One block per task: blocks never share pixels, so the picture cannot depend on the schedule.
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
             for (std::size_t b = range.begin(); b < range.end(); ++b) {
+                renderer.beginBlock();
                 renderer.render(blocks[b], samples);
                 const std::size_t done = ++blocksDone;
                 if (settings.progress) {

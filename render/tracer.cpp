@@ -165,6 +165,8 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
     index_ = std::make_unique<ObjectIndex>(boxes);
     static std::atomic<std::uint64_t> tracers{0};
     id_ = ++tracers;
+    if (scene.globals.radiosity)
+        radiosity_ = std::make_unique<Radiosity>(*scene.globals.radiosity, camera.location, scene.globals.maxTraceLevel);
     const GammaPolicy gamma = gammaPolicy(scene);
     lookup_.gammaHandling = gamma.enabled;
     lookup_.workingGamma = gamma.workingGamma;
@@ -242,11 +244,16 @@ glm::dvec4 Tracer::trace(const Ray& ray) const {
     return {r.rgb, 1.0 - r.transmit};
 }
 
-Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState& state, RayKind kind) const {
-    if (state.level >= scene_.globals.maxTraceLevel || weight < scene_.globals.adcBailout) return {};
+Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState& state, RayKind kind,
+                                  double* depth) const {
+    if (depth) *depth = kInfinity;
+    if (state.level >= std::max(scene_.globals.maxTraceLevel, state.maxLevel) ||
+        weight < (state.adcBailout >= 0.0 ? state.adcBailout : scene_.globals.adcBailout))
+        return {};
     threadStatistics().countRay(kind);
     Hit hit;
     const bool found = nearestHit(ray, state, hit);
+    if (depth && found) *depth = hit.distance;
     RayState here = state;
     // A ray that only carries on through a surface (no bending) does not count as a new level.
     if (kind != RayKind::Transmitted) ++here.level;
@@ -297,7 +304,8 @@ bool Tracer::nearestHit(const Ray& ray, const RayState& state, Hit& hit) const {
     double nearest = kInfinity;
     NearestHit search{*this, ray, kMinHitDistance, {}, -1};
     const auto hidden = [&](const SceneObject& object) {
-        return (state.image && object.noImage) || (state.reflected && object.noReflection);
+        return (state.image && object.noImage) || (state.reflected && object.noReflection) ||
+               (state.radiosityRay && object.noRadiosity);
     };
     index_->forEachCandidate(ray, nearest, [&](std::uint32_t item, double& maxDistance) {
         search.test(item, maxDistance, hidden);
@@ -499,6 +507,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
     double clearness = 1.0;
     const std::vector<const Texture*> layers = layersTopFirst(texture);
     glm::dvec3 topNormal = rawNormal;
+    std::optional<glm::dvec3> gathered;  // radiosity's light here
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
         const Finish& finish = layer->finish;
@@ -516,8 +525,19 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
         reflections.push_back({&finish, normal, reflection});
 
         const double layerOpacity = opacity(pigment, scene_.languageVersion);
-        glm::dvec3 own = pigment.rgb * finish.ambient * scene_.globals.ambientLight * layerOpacity;
-        own += pigment.rgb * finish.emission * layerOpacity;
+        glm::dvec3 own = pigment.rgb * finish.emission * layerOpacity;
+        // With radiosity the light gathered takes the place of ambient (scenes before 3.7 keep both).
+        if (!radiosity_ || scene_.languageVersion < 3.7)
+            own += pigment.rgb * finish.ambient * scene_.globals.ambientLight * layerOpacity;
+        if (radiosity_ && radiosity_->gathers(state.radiosityBounce)) {
+            if (!gathered) {
+                // Gathered once per texture, where it first counts for more than adc_bailout.
+                const double most = greyscale(filter * pigment.rgb) * layerOpacity * finish.diffuse;
+                if (most > (state.adcBailout >= 0.0 ? state.adcBailout : adcBailout))
+                    gathered = radiosityAmbient(point, rawNormal, normal, weight * most, state);
+            }
+            if (gathered) own += pigment.rgb * *gathered * (layerOpacity * finish.diffuse);
+        }
         if (finish.diffuse != 0.0 || finish.backsideDiffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0) {
             for (std::size_t i = 0; i < scene_.lights.size(); ++i)
                 own += lightContribution(i, finish, point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
@@ -559,6 +579,24 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
     return result;
 }
 
+glm::dvec3 Tracer::radiosityAmbient(const glm::dvec3& point, const glm::dvec3& rawNormal, const glm::dvec3& normal,
+                                    double weight, const RayState& state) const {
+    return radiosity_->ambient(point, rawNormal, normal, weight, state.radiosityBounce, [&](const GatherRay& gather) {
+        RayState next = state;
+        next.level = gather.traceLevel;
+        next.maxLevel = gather.maxTraceLevel;
+        next.adcBailout = gather.adcBailout;
+        next.radiosityRay = true;
+        next.radiosityBounce = gather.bounce;
+        next.image = false;
+        next.reflected = false;
+        next.alphaBackground = false;
+        Gathered seen;
+        seen.color = traceRay(gather.ray, gather.weight, next, RayKind::Reflected, &seen.distance).rgb;
+        return seen;
+    });
+}
+
 glm::dvec3 Tracer::lightContribution(std::size_t lightIndex, const Finish& finish, const glm::dvec3& point,
                                      const Ray& eye, const glm::dvec3& normal, const glm::dvec3& pigment,
                                      double layerOpacity, const Appearance& appearance, const RayState& state,
@@ -587,8 +625,9 @@ glm::dvec3 Tracer::lightContribution(std::size_t lightIndex, const Finish& finis
     if (isBlack(color)) return glm::dvec3(0.0);
     const double cosIncidence = glm::dot(normal, toLight.direction);
     glm::dvec3 sum = diffuseTerm(finish, cosIncidence, backside, layerOpacity) * pigment * color;
-    // Shadowless (fill) lights make no highlights, and neither does light from behind.
-    if (!light.shadowless && !backside) {
+    // Shadowless (fill) lights make no highlights, and neither does light from behind; nor do the
+    // surfaces radiosity gathers from (highlights would make its samples splotchy).
+    if (!light.shadowless && !backside && !state.radiosityRay) {
         auto highlight = [&](double intensity) {
             return finish.metallic > 0.0 ? intensity * metallicTint(finish.metallic, cosIncidence, pigment, color)
                                          : intensity * color;

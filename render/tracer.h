@@ -11,6 +11,7 @@
 #include "render/appearance.h"
 #include "render/media.h"
 #include "render/object_index.h"
+#include "render/radiosity.h"
 #include "scene/scene.h"
 #include "texture/lookup_settings.h"
 #include "texture/wave_sources.h"
@@ -39,6 +40,9 @@ public:
 
     // RGB in working space and alpha (1 where a surface was hit or the background is opaque).
     glm::dvec4 trace(const Ray& ray) const;
+
+    // The scene's radiosity (null without it), for the renderer to run its pretrace.
+    Radiosity* radiosity() const { return radiosity_.get(); }
 
     // How many objects are drawn, how many of them lie outside the kd-tree, and the tree's shape.
     void describeIndex(std::size_t& objects, std::size_t& unbounded, KdTree::Shape& tree) const;
@@ -72,6 +76,12 @@ private:
         bool image = true;         // seen from the camera directly or through refraction only
         bool reflected = false;    // a reflection lies on its way
         bool alphaBackground = false;
+        // A ray radiosity gathers along, and the radiosity depth of the surfaces it meets; it may
+        // go deeper than max_trace_level (maxLevel) and stops at radiosity's adc_bailout.
+        bool radiosityRay = false;
+        int radiosityBounce = 0;
+        int maxLevel = 0;
+        double adcBailout = -1.0;
     };
 
     struct Hit {
@@ -96,7 +106,11 @@ private:
 
     // `kind` says what made the ray, for the statistics; a transmitted ray (carrying on through a
     // surface that does not bend it) does not count as a new trace level.
-    Radiance traceRay(const Ray& ray, double weight, const RayState& state, RayKind kind) const;
+    // `depth`, where given, is set to the distance to the surface met (infinite for none).
+    Radiance traceRay(const Ray& ray, double weight, const RayState& state, RayKind kind, double* depth = nullptr) const;
+    // The light radiosity gathers at a surface (render/radiosity.h), its rays traced from `state`.
+    glm::dvec3 radiosityAmbient(const glm::dvec3& point, const glm::dvec3& rawNormal, const glm::dvec3& normal,
+                                double weight, const RayState& state) const;
     bool nearestHit(const Ray& ray, const RayState& state, Hit& hit) const;
     // The colour of a ray that hits nothing: the sky sphere in front of the background.
     Radiance background(const Ray& ray, const RayState& state) const;
@@ -173,6 +187,7 @@ private:
     std::vector<Drawn> drawn_;
     struct NearestHit;
     std::unique_ptr<ObjectIndex> index_;  // over drawn_
+    std::unique_ptr<Radiosity> radiosity_;
     std::uint64_t id_ = 0;                // tells this tracer's per-thread caches from another's
     LookupSettings lookup_;  // the scene's gamma, for looking images up
     std::vector<const Media*> atmosphere_;  // the scene's media, those outside any object

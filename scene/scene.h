@@ -8,6 +8,7 @@
 #include "scene/copy_on_write.h"
 #include "scene/interior.h"
 #include "scene/light.h"
+#include "scene/radiosity.h"
 #include "scene/shape.h"
 #include "scene/texture.h"
 #include "scene/transform.h"
@@ -64,6 +65,7 @@ struct GlobalSettings {
     // POV-Ray 3.7 starts from the dominant ones (700, 520, 480 nm), not its documented 0.25, 0.18, 0.14.
     glm::dvec3 iridWavelength{0.70, 0.52, 0.48};
     int numberOfWaves = 10;  // the sources of the ripples and waves patterns
+    std::optional<RadiositySettings> radiosity;  // set: radiosity replaces the ambient term
 };
 
 struct Scene {
