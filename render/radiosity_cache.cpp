@@ -52,35 +52,41 @@ double reuseWeight(const RadiositySample& sample, const glm::dvec3& point, const
 }
 
 std::size_t RadiosityCache::CellHash::operator()(const CellKey& k) const {
-    std::uint64_t h = std::uint64_t(k.level) * 0x9E3779B97F4A7C15ull;
+    std::uint64_t h = (std::uint64_t(k.bounce) << 32 ^ std::uint64_t(std::uint32_t(k.level))) * 0x9E3779B97F4A7C15ull;
     for (std::int64_t v : {k.x, k.y, k.z}) h = (h ^ std::uint64_t(v)) * 0xBF58476D1CE4E5B9ull + (h >> 29);
     return std::size_t(h);
 }
 
 void RadiosityCache::add(const RadiositySample& sample, double reach) {
-    const int level = int(std::ceil(std::log2(std::max(reach, 1e-9))));
+    const int level = int(std::ceil(std::log2(std::max(2.0 * reach, 1e-9))));
     const double cell = std::ldexp(1.0, level);
     const auto index = std::uint32_t(samples_.size());
     samples_.push_back(sample);
-    cells_[{level, cellIndex(sample.point.x, cell), cellIndex(sample.point.y, cell), cellIndex(sample.point.z, cell)}]
+    cells_[{sample.bounce, level, cellIndex(sample.point.x, cell), cellIndex(sample.point.y, cell),
+            cellIndex(sample.point.z, cell)}]
         .push_back(index);
-    if (!std::binary_search(levels_.begin(), levels_.end(), level))
-        levels_.insert(std::upper_bound(levels_.begin(), levels_.end(), level), level);
+    if (levels_.size() <= std::size_t(sample.bounce)) levels_.resize(std::size_t(sample.bounce) + 1);
+    std::vector<int>& levels = levels_[std::size_t(sample.bounce)];
+    if (!std::binary_search(levels.begin(), levels.end(), level))
+        levels.insert(std::upper_bound(levels.begin(), levels.end(), level), level);
 }
 
 void RadiosityCache::accumulate(const glm::dvec3& point, const glm::dvec3& normal, double errorBound, int bounce,
                                 bool smooth, RadiosityReuse& sums) const {
-    for (int level : levels_) {
+    if (bounce < 0 || std::size_t(bounce) >= levels_.size()) return;
+    for (int level : levels_[std::size_t(bounce)]) {
+        // A sample within half a cell of the point lies in one of the two cells along each axis
+        // whose boundary is nearest the point.
         const double cell = std::ldexp(1.0, level);
-        const std::int64_t cx = cellIndex(point.x, cell), cy = cellIndex(point.y, cell), cz = cellIndex(point.z, cell);
-        for (std::int64_t dz = -1; dz <= 1; ++dz)
-            for (std::int64_t dy = -1; dy <= 1; ++dy)
-                for (std::int64_t dx = -1; dx <= 1; ++dx) {
-                    const auto found = cells_.find({level, cx + dx, cy + dy, cz + dz});
+        const std::int64_t cx = cellIndex(point.x - 0.5 * cell, cell), cy = cellIndex(point.y - 0.5 * cell, cell),
+                           cz = cellIndex(point.z - 0.5 * cell, cell);
+        for (std::int64_t dz = 0; dz <= 1; ++dz)
+            for (std::int64_t dy = 0; dy <= 1; ++dy)
+                for (std::int64_t dx = 0; dx <= 1; ++dx) {
+                    const auto found = cells_.find({bounce, level, cx + dx, cy + dy, cz + dz});
                     if (found == cells_.end()) continue;
                     for (std::uint32_t i : found->second) {
                         const RadiositySample& sample = samples_[i];
-                        if (sample.bounce != bounce) continue;
                         const double w = reuseWeight(sample, point, normal, errorBound, smooth && sample.bounce == 0);
                         if (w <= 0.0) continue;
                         sums.weight += w;

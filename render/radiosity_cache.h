@@ -4,9 +4,10 @@
 // within its harmonic-mean distance times the error bound (less towards the nearest surface it saw)
 // and the normals agree, weighted by how far inside that bound the point lies.
 //
-// The samples are filed by the size of the sphere they can reach, each in a cell of a grid of about
-// that size (a linear octree): a point finds every sample that may reach it in the 27 cells around it
-// at each size. The order samples are visited in is fixed, so a lookup does not depend on timing.
+// The samples are filed by bounce depth and by the size of the sphere they can reach, each in a cell
+// of a grid at least twice that size (a linear octree): a point finds every sample that may reach it
+// in the 2x2x2 cells nearest it at each size. The order samples are visited in is fixed, so a lookup
+// does not depend on timing.
 
 #include <glm/vec3.hpp>
 
@@ -55,7 +56,7 @@ public:
 
 private:
     struct CellKey {
-        int level;
+        int bounce, level;
         std::int64_t x, y, z;
         bool operator==(const CellKey&) const = default;
     };
@@ -64,7 +65,7 @@ private:
     };
     std::vector<RadiositySample> samples_;
     std::unordered_map<CellKey, std::vector<std::uint32_t>, CellHash> cells_;
-    std::vector<int> levels_;  // the grid sizes in use, ascending
+    std::vector<std::vector<int>> levels_;  // per bounce depth, the grid sizes in use, ascending
 };
 
 }  // namespace povtrace

@@ -716,7 +716,9 @@ Tracer::Radiance Tracer::refract(const Finish& finish, const Interior* interior,
 
 glm::dvec3 Tracer::lightThroughShadows(const LightSource& light, const LightRay& toLight, const glm::dvec3& point,
                                        const glm::dvec3& color, const RayState& state) const {
-    if (light.hasAreaLight && light.area.size1 > 0 && light.area.size2 > 0)
+    // Radiosity's rays see an area light as a point light at its centre (POV-Ray turns area lights
+    // off in the quality its gathering traces with).
+    if (light.hasAreaLight && light.area.size1 > 0 && light.area.size2 > 0 && !state.radiosityRay)
         return areaShadow(light, point, color, state);
     return pointShadow(light, toLight.distance, {point, toLight.direction}, color, state.interiors);
 }
