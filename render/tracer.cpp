@@ -260,7 +260,7 @@ Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState&
     Radiance seen = found ? surfaceColor(ray, hit, weight, here) : background(ray, here);
     // The media of the objects the ray is inside, over its way to the surface (POV-Ray's
     // ComputeTextureColour): only where every one of them is hollow.
-    if (found && !state.interiors.empty() && inHollow(state.interiors)) {
+    if (found && !state.interiors.empty() && seesMedia(state) && inHollow(state.interiors)) {
         if (const std::vector<const Media*> media = mediaOf(state.interiors); !media.empty())
             seen = throughMedia(media, ray, hit.distance, seen, state.interiors);
     }
@@ -370,7 +370,7 @@ Tracer::Radiance Tracer::throughAtmosphere(const Ray& ray, double depth, const R
     Color c{seen.rgb, 0.0, seen.transmit};
     if (!scene_.rainbows.empty())
         c = applyRainbows(scene_.rainbows, ray, depth, c, lookup_, [&ray] { return rayRandom(ray); });
-    if (!scene_.atmosphere.empty()) {
+    if (!scene_.atmosphere.empty() && seesMedia(state)) {
         const Radiance through = throughMedia(atmosphere_, ray, depth, {c.rgb, c.transmit}, state.interiors);
         c.rgb = through.rgb;
         c.transmit = through.transmit;
@@ -577,6 +577,10 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
         result.rgb += layer.reflectivity.color * seen;
     }
     return result;
+}
+
+bool Tracer::seesMedia(const RayState& state) const {
+    return !state.radiosityRay || radiosity_->settings().media;
 }
 
 glm::dvec3 Tracer::radiosityAmbient(const glm::dvec3& point, const glm::dvec3& rawNormal, const glm::dvec3& normal,
