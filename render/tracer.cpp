@@ -507,7 +507,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
     double clearness = 1.0;
     const std::vector<const Texture*> layers = layersTopFirst(texture);
     glm::dvec3 topNormal = rawNormal;
-    std::optional<glm::dvec3> gathered;  // radiosity's light here
+    std::optional<glm::dvec3> gathered, gatheredBehind;  // radiosity's light here, and behind the surface
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
         const Finish& finish = layer->finish;
@@ -530,13 +530,19 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
         if (!radiosity_ || scene_.languageVersion < 3.7)
             own += pigment.rgb * finish.ambient * scene_.globals.ambientLight * layerOpacity;
         if (radiosity_ && radiosity_->gathers(state.radiosityBounce)) {
-            if (!gathered) {
-                // Gathered once per texture, where it first counts for more than adc_bailout.
-                const double most = greyscale(filter * pigment.rgb) * layerOpacity * finish.diffuse;
-                if (most > (state.adcBailout >= 0.0 ? state.adcBailout : adcBailout))
-                    gathered = radiosityAmbient(point, rawNormal, normal, weight * most, state);
-            }
-            if (gathered) own += pigment.rgb * *gathered * (layerOpacity * finish.diffuse);
+            // Gathered once per texture and side, where it first counts for more than adc_bailout;
+            // `diffuse A, B` gathers behind the surface too, for B.
+            const double bailout = state.adcBailout >= 0.0 ? state.adcBailout : adcBailout;
+            const auto addGathered = [&](std::optional<glm::dvec3>& light, double amount, double side) {
+                if (!light) {
+                    const double most = greyscale(filter * pigment.rgb) * layerOpacity * amount;
+                    if (most > bailout)
+                        light = radiosityAmbient(point, side * rawNormal, side * normal, weight * most, state);
+                }
+                if (light) own += pigment.rgb * *light * (layerOpacity * amount);
+            };
+            addGathered(gathered, finish.diffuse, 1.0);
+            if (finish.backsideDiffuse != 0.0) addGathered(gatheredBehind, finish.backsideDiffuse, -1.0);
         }
         if (finish.diffuse != 0.0 || finish.backsideDiffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0) {
             for (std::size_t i = 0; i < scene_.lights.size(); ++i)
