@@ -4,7 +4,8 @@
 // and placing of the samples, and POV-Ray renders it the same way each time. What it shows: ambient
 // is dropped, the gathered light times diffuse takes its place, with brightness and gray_threshold
 // applied, beside a light source's direct diffuse light; `diffuse A, B` gathers behind the surface
-// too (the thin panel, lit from behind by the dome).
+// too (the thin panel, lit from behind by the dome); the glowing medium is left out of the gathering
+// (no `media on`), so the spheres near it do not pick up its glow.
 global_settings {
   assumed_gamma 1
   radiosity {
@@ -26,3 +27,4 @@ sphere { <-1.4, 0.8, 0>, 0.8 no_radiosity pigment { rgb 1 } finish { ambient 0.5
 sphere { <0.4, 0.8, 0.6>, 0.8 no_radiosity pigment { rgb <0.3, 0.8, 0.4> } finish { diffuse 0.4 } }
 box { <1.0, 0.0, -1.4>, <2.2, 1.2, -0.2> no_radiosity rotate y*20 pigment { rgb <0.2, 0.4, 1.0> } finish { diffuse 0.9 } }
 box { <-2.6, 0.0, 1.2>, <-1.2, 2.2, 1.21> no_radiosity pigment { rgb <1, 1, 0.8> } finish { diffuse 0.2, 0.6 } }
+sphere { <0.9, 2.1, 0.8>, 0.6 hollow pigment { rgbt 1 } finish { diffuse 0 ambient 0 } interior { media { emission <0.4, 0.4, 0.8> } } }
