@@ -86,20 +86,22 @@ Radiosity::Radiosity(const RadiositySettings& settings, const glm::dvec3& camera
     : settings_(settings), camera_(camera), maxTraceLevel_(maxTraceLevel), bounces_(radiosityBounces(settings)),
       directions_(std::size_t(std::max(settings.directionPoolSize, 1))) {}
 
-void Radiosity::beginPretrace() {
-    final_ = false;
-    threadState(this).nextDirection.fill(0);
-}
-
-void Radiosity::beginFinal() { final_ = true; }
-
 void Radiosity::beginBlock() const {
     ThreadState& state = threadState(this);
     state.nextDirection.fill(0);
     state.blockCache.clear();
 }
 
-RadiosityCache& Radiosity::cacheForNewSamples() const { return final_ ? threadState(this).blockCache : shared_; }
+RadiosityCache Radiosity::takeBlockSamples() const {
+    RadiosityCache& cache = threadState(this).blockCache;
+    RadiosityCache taken = std::move(cache);
+    cache.clear();
+    return taken;
+}
+
+void Radiosity::endPass(const std::vector<RadiosityCache>& blocks) {
+    for (const RadiosityCache& block : blocks) shared_.append(block);
+}
 
 glm::dvec3 Radiosity::ambient(const glm::dvec3& point, const glm::dvec3& rawNormal, const glm::dvec3& layerNormal,
                               double weight, int bounce, const TraceGatherRay& trace) const {
@@ -112,7 +114,7 @@ glm::dvec3 Radiosity::ambient(const glm::dvec3& point, const glm::dvec3& rawNorm
     ThreadState& state = threadState(this);
     RadiosityReuse sums;
     shared_.accumulate(point, normal, errorBound, bounce, final_, sums);
-    if (final_) state.blockCache.accumulate(point, normal, errorBound, bounce, final_, sums);
+    state.blockCache.accumulate(point, normal, errorBound, bounce, final_, sums);
     double reuse = sums.weight;
     glm::dvec3 light = reuse > 0.0 ? sums.illuminance / reuse : glm::dvec3(0.0);
 
@@ -208,7 +210,7 @@ double Radiosity::gather(const glm::dvec3& point, const glm::dvec3& rawNormal, c
         sample.bounce = bounce;
         sample.final = final_;
         const double reach = meanDistance * settings_.errorBound * settings.errorBoundFactor / settings.octreeOverfill;
-        cacheForNewSamples().add(sample, reach);
+        state.blockCache.add(sample, reach);
     }
     state.quality = std::max(savedQuality, quality);
     return quality;

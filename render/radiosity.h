@@ -4,9 +4,10 @@
 // points between them. A pretrace at coarse pixel spacings fills the cache first, at a tighter error
 // bound (low_error_factor); the final render reuses it and gathers where it finds nothing.
 //
-// The picture must not depend on the number of threads, so the pretrace runs on one thread in a
-// fixed order, and the final render leaves the shared cache as it is: what a block of the picture
-// gathers it keeps in a cache of its own, emptied when the next block starts.
+// The picture must not depend on the number of threads, so each block of the picture keeps what it
+// gathers in a cache of its own, which it reads besides the shared one: in the pretrace the blocks'
+// caches join the shared cache in block order after each pass; in the final render they are dropped
+// when the block is done.
 
 #include "geometry/ray.h"
 #include "render/radiosity_cache.h"
@@ -61,11 +62,15 @@ public:
     glm::dvec3 ambient(const glm::dvec3& point, const glm::dvec3& rawNormal, const glm::dvec3& layerNormal,
                        double weight, int bounce, const TraceGatherRay& trace) const;
 
-    // The pretrace, one pass after another, on one thread: its samples go to the shared cache.
-    void beginPretrace();
-    // The final render: the shared cache is read only; a block's own samples live as long as the block.
-    void beginFinal();
+    // The pretrace (at low_error_factor) or the final render.
+    void beginPretrace() { final_ = false; }
+    void beginFinal() { final_ = true; }
+    // On the thread that renders a block, before it starts: an empty cache of its own.
     void beginBlock() const;
+    // After a pretrace block, on its thread: the samples it gathered, for endPass.
+    RadiosityCache takeBlockSamples() const;
+    // After a pretrace pass: the blocks' samples, in block order, join the shared cache.
+    void endPass(const std::vector<RadiosityCache>& blocks);
 
     std::size_t sampleCount() const { return shared_.size(); }
 
@@ -74,7 +79,6 @@ private:
     // they reused) and sets `illuminance`.
     double gather(const glm::dvec3& point, const glm::dvec3& rawNormal, const glm::dvec3& normal, int bounce,
                   const TraceGatherRay& trace, glm::dvec3& illuminance) const;
-    RadiosityCache& cacheForNewSamples() const;
 
     RadiositySettings settings_;
     glm::dvec3 camera_;

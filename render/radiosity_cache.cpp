@@ -62,6 +62,7 @@ void RadiosityCache::add(const RadiositySample& sample, double reach) {
     const double cell = std::ldexp(1.0, level);
     const auto index = std::uint32_t(samples_.size());
     samples_.push_back(sample);
+    reaches_.push_back(reach);
     cells_[{sample.bounce, level, cellIndex(sample.point.x, cell), cellIndex(sample.point.y, cell),
             cellIndex(sample.point.z, cell)}]
         .push_back(index);
@@ -104,8 +105,13 @@ RadiosityReuse RadiosityCache::find(const glm::dvec3& point, const glm::dvec3& n
     return sums;
 }
 
+void RadiosityCache::append(const RadiosityCache& other) {
+    for (std::size_t i = 0; i < other.samples_.size(); ++i) add(other.samples_[i], other.reaches_[i]);
+}
+
 void RadiosityCache::clear() {
     samples_.clear();
+    reaches_.clear();
     cells_.clear();
     levels_.clear();
 }

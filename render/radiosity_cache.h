@@ -51,6 +51,8 @@ public:
     // Adds what this cache holds for `point` to `reuse` (unnormalised: weight sums and weighted sums).
     void accumulate(const glm::dvec3& point, const glm::dvec3& normal, double errorBound, int bounce, bool smooth,
                     RadiosityReuse& sums) const;
+    // Files every sample of `other` here, in the order they were added there.
+    void append(const RadiosityCache& other);
     std::size_t size() const { return samples_.size(); }
     void clear();
 
@@ -64,6 +66,7 @@ private:
         std::size_t operator()(const CellKey& k) const;
     };
     std::vector<RadiositySample> samples_;
+    std::vector<double> reaches_;
     std::unordered_map<CellKey, std::vector<std::uint32_t>, CellHash> cells_;
     std::vector<std::vector<int>> levels_;  // per bounce depth, the grid sizes in use, ascending
 };

@@ -25,22 +25,14 @@ std::vector<double> pretraceSpacings(const RadiositySettings& settings, int widt
     return spacings;
 }
 
-void forEachPretracePosition(const RadiositySettings& settings, int width, int height, int left, int top, int right,
-                             int bottom, int blockSize, const std::function<void(double x, double y)>& trace) {
-    for (const double spacing : pretraceSpacings(settings, width, height)) {
-        // A position stands for the square of `spacing` pixels it starts; it is traced at the middle.
-        const double offset = (spacing - 1.0) / 2.0;
-        for (int blockTop = top; blockTop < bottom; blockTop += blockSize) {
-            const int blockBottom = std::min(blockTop + blockSize, bottom);
-            for (int blockLeft = left; blockLeft < right; blockLeft += blockSize) {
-                const int blockRight = std::min(blockLeft + blockSize, right);
-                const double startX = std::ceil((blockLeft - 0.5) / spacing) * spacing;
-                const double startY = std::ceil((blockTop - 0.5) / spacing) * spacing;
-                for (double y = startY; y < blockBottom; y += spacing)
-                    for (double x = startX; x < blockRight; x += spacing) trace(x + offset, y + offset);
-            }
-        }
-    }
+void forEachPretracePosition(double spacing, int left, int top, int right, int bottom,
+                             const std::function<void(double x, double y)>& trace) {
+    // A position stands for the square of `spacing` pixels it starts; it is traced at the middle.
+    const double offset = (spacing - 1.0) / 2.0;
+    const double startX = std::ceil((left - 0.5) / spacing) * spacing;
+    const double startY = std::ceil((top - 0.5) / spacing) * spacing;
+    for (double y = startY; y < bottom; y += spacing)
+        for (double x = startX; x < right; x += spacing) trace(x + offset, y + offset);
 }
 
 }  // namespace povtrace

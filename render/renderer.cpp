@@ -82,14 +82,24 @@ public:
 
     void describeIndex(RenderReport& report) const { tracer_.describeIndex(report.objects, report.unboundedObjects, report.tree); }
 
-    // Radiosity's pretrace over `region`, on this thread; then the cache is ready for the blocks.
-    void pretraceRadiosity(const PixelRegion& region) const {
+    // Radiosity's pretrace, pass after pass, each pass's blocks in parallel.
+    void pretraceRadiosity(const std::vector<Block>& blocks, int width, int height) const {
         Radiosity* radiosity = tracer_.radiosity();
         if (!radiosity) return;
         radiosity->beginPretrace();
-        forEachPretracePosition(radiosity->settings(), settings_.width, settings_.height, region.startColumn,
-                                region.startRow, region.endColumn, region.endRow, kBlockSize,
-                                [&](double x, double y) { trace(x, y); });
+        for (const double spacing : pretraceSpacings(radiosity->settings(), width, height)) {
+            std::vector<RadiosityCache> gathered(blocks.size());
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 1), [&](const auto& range) {
+                for (std::size_t b = range.begin(); b < range.end(); ++b) {
+                    radiosity->beginBlock();
+                    const Block& block = blocks[b];
+                    forEachPretracePosition(spacing, block.left, block.top, block.right, block.bottom,
+                                            [&](double x, double y) { trace(x, y); });
+                    gathered[b] = radiosity->takeBlockSamples();
+                }
+            });
+            radiosity->endPass(gathered);
+        }
         radiosity->beginFinal();
     }
     void beginBlock() const {
@@ -292,7 +302,6 @@ Image render(const Scene& scene, const RenderSettings& settings, RenderReport* r
     const PixelRegion region = clippedRegion(settings);
     const BlockRenderer renderer(scene, settings, gamma);
     const auto traceStart = Clock::now();
-    renderer.pretraceRadiosity(region);
 
     std::vector<Block> blocks;
     for (int top = region.startRow; top < region.endRow; top += kBlockSize)
@@ -306,6 +315,7 @@ Image render(const Scene& scene, const RenderSettings& settings, RenderReport* r
     std::atomic<std::size_t> blocksDone{0};
     std::mutex progressMutex;
     arena.execute([&] {
+        renderer.pretraceRadiosity(blocks, settings.width, settings.height);
         // One block per task: blocks never share pixels, so the picture cannot depend on the schedule.
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
             for (std::size_t b = range.begin(); b < range.end(); ++b) {

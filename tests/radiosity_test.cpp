@@ -116,6 +116,17 @@ TEST(RadiosityCacheLookup, WeightedMeanOfTheSamplesThatReach) {
     EXPECT_NEAR(found.illuminance.b, 0.0, kTight);
 }
 
+TEST(RadiosityCacheLookup, AppendKeepsTheOrderAndTheSizes) {
+    RadiosityCache block, shared;
+    block.add(sampleAt({0, 0, 0}, {1, 0, 0}), 1.8);
+    block.add(sampleAt({1, 0, 0}, {0, 1, 0}), 1.8);
+    shared.append(block);
+    EXPECT_EQ(shared.size(), 2u);
+    const RadiosityReuse found = shared.find({0.5, 0, 0}, {0, 1, 0}, 1.8, 0, false);
+    EXPECT_NEAR(found.weight, 2.0 * (1.0 - 0.5 / 1.8), kTight);
+    EXPECT_NEAR(found.illuminance.r, 0.5, kTight);
+}
+
 TEST(RadiosityCacheLookup, FindsALargeSampleFiledAtAnotherSize) {
     RadiosityCache cache;
     RadiositySample big = sampleAt({10, 0, 0}, {0.25, 0.5, 1});
@@ -164,15 +175,19 @@ TEST(RadiosityPretrace, SpacingsHalveFromStartToEnd) {
 }
 
 TEST(RadiosityPretrace, PositionsStartEachSquareAndSitAtItsMiddle) {
-    RadiositySettings settings;
-    settings.pretraceStart = settings.pretraceEnd = 0.25;  // 8 pixels on a 32x16 picture, one pass
-    std::vector<std::pair<double, double>> at;
-    forEachPretracePosition(settings, 32, 16, 0, 0, 32, 16, 32, [&](double x, double y) { at.emplace_back(x, y); });
+    std::vector<std::pair<double, double>> at;  // 8 pixels apart on a block of 32x16
+    forEachPretracePosition(8.0, 0, 0, 32, 16, [&](double x, double y) { at.emplace_back(x, y); });
     ASSERT_EQ(at.size(), 8u);  // 4 across, 2 down
     EXPECT_NEAR(at[0].first, 3.5, kTight);
     EXPECT_NEAR(at[0].second, 3.5, kTight);
     EXPECT_NEAR(at[5].first, 11.5, kTight);
     EXPECT_NEAR(at[5].second, 11.5, kTight);
+    // A block that does not start on the spacing's grid starts at the grid's next line.
+    at.clear();
+    forEachPretracePosition(6.4, 30, 0, 62, 6, [&](double x, double y) { at.emplace_back(x, y); });
+    ASSERT_EQ(at.size(), 5u);  // x = 32, 38.4, .. 57.6 (ceil(29.5 / 6.4) = 5 lines in); y = 0
+    EXPECT_NEAR(at[0].first, 32.0 + 2.7, 1e-9);
+    EXPECT_NEAR(at[0].second, 2.7, 1e-9);
 }
 
 Scene parse(const std::string& text) {
