@@ -65,6 +65,7 @@ public:
     // The pretrace (at low_error_factor) or the final render.
     void beginPretrace() { final_ = false; }
     void beginFinal() { final_ = true; }
+    bool pretracing() const { return !final_; }
     // On the thread that renders a block, before it starts: an empty cache of its own.
     void beginBlock() const;
     // After a pretrace block, on its thread: the samples it gathered, for endPass.

@@ -544,7 +544,10 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
             addGathered(gathered, finish.diffuse, 1.0);
             if (finish.backsideDiffuse != 0.0) addGathered(gatheredBehind, finish.backsideDiffuse, -1.0);
         }
-        if (finish.diffuse != 0.0 || finish.backsideDiffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0) {
+        // The pretrace's own rays only carry radiosity's rays to the surfaces: POV-Ray leaves their
+        // lights out, which do not change the samples.
+        const bool lit = !radiosity_ || !radiosity_->pretracing() || state.radiosityRay;
+        if (lit && (finish.diffuse != 0.0 || finish.backsideDiffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0)) {
             for (std::size_t i = 0; i < scene_.lights.size(); ++i)
                 own += lightContribution(i, finish, point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
                                          lightCache);

@@ -108,9 +108,9 @@ private:
     // surface that does not bend it) does not count as a new trace level.
     // `depth`, where given, is set to the distance to the surface met (infinite for none).
     Radiance traceRay(const Ray& ray, double weight, const RayState& state, RayKind kind, double* depth = nullptr) const;
-    // The light radiosity gathers at a surface (render/radiosity.h), its rays traced from `state`.
     // Radiosity's rays pass media by unless its `media on` says otherwise.
     bool seesMedia(const RayState& state) const;
+    // The light radiosity gathers at a surface (render/radiosity.h), its rays traced from `state`.
     glm::dvec3 radiosityAmbient(const glm::dvec3& point, const glm::dvec3& rawNormal, const glm::dvec3& normal,
                                 double weight, const RayState& state) const;
     bool nearestHit(const Ray& ray, const RayState& state, Hit& hit) const;
