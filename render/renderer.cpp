@@ -3,6 +3,7 @@
 #include "render/camera_rays.h"
 #include "render/gamma.h"
 #include "render/jitter.h"
+#include "render/radiosity_pretrace.h"
 #include "render/tracer.h"
 
 #include <glm/common.hpp>
@@ -80,6 +81,30 @@ public:
     }
 
     void describeIndex(RenderReport& report) const { tracer_.describeIndex(report.objects, report.unboundedObjects, report.tree); }
+
+    // Radiosity's pretrace, pass after pass, each pass's blocks in parallel.
+    void pretraceRadiosity(const std::vector<Block>& blocks, int width, int height) const {
+        Radiosity* radiosity = tracer_.radiosity();
+        if (!radiosity) return;
+        radiosity->beginPretrace();
+        for (const double spacing : pretraceSpacings(radiosity->settings(), width, height)) {
+            std::vector<RadiosityCache> gathered(blocks.size());
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 1), [&](const auto& range) {
+                for (std::size_t b = range.begin(); b < range.end(); ++b) {
+                    radiosity->beginBlock();
+                    const Block& block = blocks[b];
+                    forEachPretracePosition(spacing, block.left, block.top, block.right, block.bottom,
+                                            [&](double x, double y) { trace(x, y); });
+                    gathered[b] = radiosity->takeBlockSamples();
+                }
+            });
+            radiosity->endPass(gathered);
+        }
+        radiosity->beginFinal();
+    }
+    void beginBlock() const {
+        if (const Radiosity* radiosity = tracer_.radiosity()) radiosity->beginBlock();
+    }
 
 private:
     // POV-Ray's pixel coordinates: an integer (x, y) is the centre of that pixel.
@@ -290,9 +315,11 @@ Image render(const Scene& scene, const RenderSettings& settings, RenderReport* r
     std::atomic<std::size_t> blocksDone{0};
     std::mutex progressMutex;
     arena.execute([&] {
+        renderer.pretraceRadiosity(blocks, settings.width, settings.height);
         // One block per task: blocks never share pixels, so the picture cannot depend on the schedule.
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
             for (std::size_t b = range.begin(); b < range.end(); ++b) {
+                renderer.beginBlock();
                 renderer.render(blocks[b], samples);
                 const std::size_t done = ++blocksDone;
                 if (settings.progress) {
