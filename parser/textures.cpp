@@ -1486,7 +1486,6 @@ void Parser::parseInterior(Interior& interior) {
             break;
         case Keyword::Caustics:
             interior.caustics = parseFloat();
-            notRendered(token.location, "caustics");
             break;
         case Keyword::FadeColor: case Keyword::FadeColour: interior.fadeColor = parseColor().rgb; break;
         case Keyword::FadeDistance: interior.fadeDistance = parseFloat(); break;

@@ -4,6 +4,7 @@ add_library(povtrace_render STATIC
   atmosphere.cpp
   camera_rays.cpp
   chi_square.cpp
+  fake_caustics.cpp
   focal_blur.cpp
   finish_terms.cpp
   hit_order.cpp

@@ -7,6 +7,7 @@
 #include "render/area_light_jitter.h"
 #include "render/atmosphere.h"
 #include "render/camera_rays.h"
+#include "render/fake_caustics.h"
 #include "render/finish_terms.h"
 #include "render/gamma.h"
 #include "render/hit_order.h"
@@ -785,10 +786,17 @@ glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point,
         blend.forEach([&](const Texture& blended, double w) { through += w * shadowFilter(blended, local, surface, hit, interiors); });
         return through;
     }
-    glm::dvec3 through(1.0);
-    for (const Texture* layer : layersTopFirst(texture))
-        through *= transmittance(pigmentColor(layer->pigment, point, lookup_, &surface));
     const Interior* interior = appearances_.of(hit.primitive).interior;
+    const double caustics = interior ? interior->caustics : 0.0;
+    glm::dvec3 through(1.0);
+    for (const Texture* layer : layersTopFirst(texture)) {
+        through *= transmittance(pigmentColor(layer->pigment, point, lookup_, &surface));
+        if (caustics != 0.0) {
+            const glm::dvec3 normal =
+                layer->normal ? bentInMaps(*layer->normal, point, surface, surface.normal, nullptr) : surface.normal;
+            through *= fakeCausticsGain(caustics, normal, surface.rayDirection);
+        }
+    }
     if (interiors.contains(interior)) through *= interiorFade(*interior, hit.distance, true);
     return through;
 }
