@@ -1478,7 +1478,6 @@ void Parser::parseInterior(Interior& interior) {
         case Keyword::Ior: interior.ior = parseFloat(); break;
         case Keyword::Dispersion:
             interior.dispersion = parseFloat();
-            notRendered(token.location, "dispersion");
             break;
         case Keyword::DispersionSamples:
             interior.dispersionSamples = int(parseFloat());

@@ -4,6 +4,7 @@ add_library(povtrace_render STATIC
   atmosphere.cpp
   camera_rays.cpp
   chi_square.cpp
+  dispersion.cpp
   fake_caustics.cpp
   focal_blur.cpp
   finish_terms.cpp

@@ -643,37 +643,64 @@ Tracer::Radiance Tracer::refract(const Finish& finish, const Interior* interior,
                                  const glm::dvec3& normal, const glm::dvec3& rawNormal, double weight,
                                  const RayState& state, bool& totalReflection) const {
     // Which side of which interior the ray goes to. Nested objects count as outside the ones around
-    // them; where objects overlap, the overlap belongs to the one entered last.
+    // them; where objects overlap, the overlap belongs to the one entered last. The dispersions
+    // pair up as the indices do.
     RayState next = state;
     double ior = 1.0;
+    double dispersion = 1.0;
+    int bands = interior->dispersionSamples;
     Interiors& inside = next.interiors;
     if (inside.empty()) {
         inside.enter(interior);
         ior = 1.0 / interior->ior;
+        dispersion = 1.0 / interior->dispersion;
     } else if (inside.innermost() == interior) {
         inside.leave(interior);
-        ior = inside.empty() ? interior->ior : interior->ior / inside.innermost()->ior;
+        if (inside.empty()) {
+            ior = interior->ior;
+            dispersion = interior->dispersion;
+        } else {
+            ior = interior->ior / inside.innermost()->ior;
+            dispersion = interior->dispersion / inside.innermost()->dispersion;
+            bands = std::max(bands, inside.innermost()->dispersionSamples);
+        }
     } else if (inside.leave(interior)) {
         ior = 1.0;
     } else {
         ior = inside.innermost()->ior / interior->ior;
+        dispersion = inside.innermost()->dispersion / interior->dispersion;
         inside.enter(interior);
     }
     totalReflection = false;
-    if (std::fabs(ior - 1.0) < kEpsilon) return traceRay({point, ray.direction}, weight, next, RayKind::Transmitted);
+    if (std::fabs(ior - 1.0) < kEpsilon && std::fabs(dispersion - 1.0) < kEpsilon)
+        return traceRay({point, ray.direction}, weight, next, RayKind::Transmitted);
 
     double n = glm::dot(ray.direction, normal);
     glm::dvec3 facing = normal;
     if (n <= 0.0) n = -n;
     else facing = -normal;
     // Heckbert's method.
-    double t = 1.0 + ior * ior * (n * n - 1.0);
-    if (t < 0.0) {
-        totalReflection = true;
-        return reflect(finish, point, ray, normal, rawNormal, weight, state);
+    const auto bend = [&](double ratio, const RayState& along, bool& reflected) {
+        double t = 1.0 + ratio * ratio * (n * n - 1.0);
+        if (t < 0.0) {
+            reflected = true;
+            return reflect(finish, point, ray, normal, rawNormal, weight, state);
+        }
+        t = ratio * n - std::sqrt(t);
+        return traceRay({point, ratio * ray.direction + t * facing}, weight, along, RayKind::Refracted);
+    };
+    if (std::fabs(dispersion - 1.0) < kEpsilon) return bend(ior, next, totalReflection);
+    if (state.band.monochromatic()) return bend(state.band.ior(ior, dispersion), next, totalReflection);
+    // White light splits: each band bends by its own index and is seen in its own hue. POV-Ray
+    // treats a band's total internal reflection as light let through, and the sum as opaque.
+    Radiance sum;
+    for (int band = 0; band < bands; ++band) {
+        next.band = SpectralBand::of(band, bands);
+        bool reflected = false;
+        sum.rgb += bend(next.band.ior(ior, dispersion), next, reflected).rgb * next.band.hue();
     }
-    t = ior * n - std::sqrt(t);
-    return traceRay({point, ior * ray.direction + t * facing}, weight, next, RayKind::Refracted);
+    sum.rgb /= double(bands);
+    return sum;
 }
 
 glm::dvec3 Tracer::lightThroughShadows(const LightSource& light, const LightRay& toLight, const glm::dvec3& point,

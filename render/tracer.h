@@ -9,6 +9,7 @@
 #include "geometry/ray.h"
 #include "geometry/statistics.h"
 #include "render/appearance.h"
+#include "render/dispersion.h"
 #include "render/media.h"
 #include "render/object_index.h"
 #include "scene/scene.h"
@@ -72,6 +73,7 @@ private:
         bool image = true;         // seen from the camera directly or through refraction only
         bool reflected = false;    // a reflection lies on its way
         bool alphaBackground = false;
+        SpectralBand band;         // set once a dispersing object has split the light
     };
 
     struct Hit {

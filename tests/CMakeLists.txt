@@ -5,6 +5,7 @@ add_executable(povtrace_unit_tests
   lexer_test.cpp
   iridescence_test.cpp
   fake_caustics_test.cpp
+  dispersion_test.cpp
   media_test.cpp
   diagnostic_test.cpp
   options_test.cpp
