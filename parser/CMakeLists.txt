@@ -15,6 +15,7 @@ add_library(povtrace_parser STATIC
   splines.cpp
   textures.cpp
   atmosphere.cpp
+  photon_settings.cpp
 )
 target_include_directories(povtrace_parser PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povtrace_parser PUBLIC povtrace_lexer povtrace_scene povtrace_geometry povtrace_texture povtrace_image)

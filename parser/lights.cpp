@@ -130,7 +130,6 @@ LightSource Parser::parseLightSource() {
         // The renderer draws the rest.
         switch (token.keyword) {
         case Keyword::AreaIllumination:
-        case Keyword::Photons:
             notRendered(token.location, "light_source " + token.text);
             break;
         default: break;

@@ -121,6 +121,7 @@ bool Parser::parseGeometryModifier(SceneObject& object) {
 void Parser::parseObjectPhotons(ObjectPhotons& photons) {
     const Token keyword = take();
     expect(TokenKind::LeftBrace, "after 'photons'");
+    photons.given = true;
     for (;;) {
         if (accept(Keyword::Target)) {
             photons.target = true;
@@ -132,11 +133,10 @@ void Parser::parseObjectPhotons(ObjectPhotons& photons) {
         else if (accept(TokenKind::RightBrace)) break;
         else reject(take(), "a photons item or '}'");
     }
-    if (photons.passThrough && photons.refraction && photons.target) {
+    if (photons.passThrough && photons.refraction.value_or(false) && photons.target) {
         warn(keyword.location, "Cannot use pass_through with refraction & target. Turning off refraction.");
         photons.refraction = false;
     }
-    notRendered(keyword.location, "photons");
 }
 
 // POV-Ray folds some transformations into the shape instead of keeping a matrix: a plane always; a

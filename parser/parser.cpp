@@ -265,6 +265,7 @@ void Parser::placeInScene(SceneObject object) {
         child.noReflection = child.noReflection || object.noReflection;
         child.doubleIlluminate = child.doubleIlluminate || object.doubleIlluminate;
         child.noRadiosity = child.noRadiosity || object.noRadiosity;
+        if (object.photons.given && !child.photons.given) child.photons = object.photons;
         placeInScene(std::move(child));
     }
 }
@@ -657,8 +658,8 @@ void Parser::parseGlobalSettings() {
             break;
         case Keyword::HfGray16: if (beginsFloat(peekOperator())) parseExpression(); break;
         case Keyword::Charset: utf8Charset_ = take().is(Keyword::Utf8); break;
+        case Keyword::Photons: parsePhotonSettings(globals.photons.emplace()); break;
         case Keyword::Radiosity:
-        case Keyword::Photons:
         case Keyword::Subsurface: skipBlock(token); break;
         default: reject(token, "a global setting or '}'");
         }

@@ -71,6 +71,7 @@ private:
     void parseMeshCamera(MeshCameraSetup& mesh, const Token& keyword);
     LightSource parseLightSource();  // lights.cpp
     void parseLightPhotons(LightPhotons& photons);
+    void parsePhotonSettings(PhotonSettings& photons);  // photon_settings.cpp
     // `rule`, if given, reads the shape whatever its keyword (a mesh_camera reads mesh2 as a mesh).
     SceneObject parseObject(Shape (Parser::*rule)() = nullptr);
     void parseBackground();

@@ -13,7 +13,10 @@ add_library(povtrace_render STATIC
   light_ray.cpp
   media.cpp
   object_index.cpp
+  photon_map.cpp
+  photon_tracing.cpp
   projected_light.cpp
+  texture_blend.cpp
   tracer.cpp
   gamma.cpp
   jitter.cpp

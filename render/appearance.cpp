@@ -11,6 +11,8 @@ Appearances::Appearances(const Scene& scene) {
         // #default's, which the parser has put there.
         top.texture = &*object.texture;
         top.interior = object.interior ? &*object.interior : &interiors_.emplace_back();
+        top.topLevel = &object;
+        top.photons = &object.photons;
         add(object, Transform{}, top);
     }
 }
@@ -33,6 +35,7 @@ void Appearances::add(const SceneObject& object, const Transform& parentToWorld,
     inherited.noImage = inherited.noImage || object.noImage;
     inherited.noReflection = inherited.noReflection || object.noReflection;
     inherited.doubleIlluminate = inherited.doubleIlluminate || object.doubleIlluminate;
+    if (object.photons.given) inherited.photons = &object.photons;
     if (const auto* mesh = std::get_if<Mesh>(&object.shape)) {
         // Written inside the mesh: they move with the mesh's own transformation.
         const Transform toWorld = object.uvMapping ? Transform{} : object.transform.then(parentToWorld);

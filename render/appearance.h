@@ -22,6 +22,8 @@ struct Appearance {
     bool noImage = false;
     bool noReflection = false;
     bool doubleIlluminate = false;
+    const SceneObject* topLevel = nullptr;      // the scene object the primitive belongs to
+    const ObjectPhotons* photons = nullptr;     // never null: the nearest photons { } up the tree
 };
 
 class Appearances {

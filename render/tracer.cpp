@@ -14,6 +14,7 @@
 #include "render/iridescence.h"
 #include "render/light_ray.h"
 #include "render/projected_light.h"
+#include "render/texture_blend.h"
 #include "texture/blend_search.h"
 #include "texture/image_lookup.h"
 #include "texture/normal_perturbation.h"
@@ -44,71 +45,6 @@ bool isBlack(const glm::dvec3& c) {
 
 double brightest(const glm::dvec3& c) { return std::max({c.r, c.g, c.b}); }
 
-// The layers of a texture as POV-Ray lists them: the one drawn on top first.
-std::vector<const Texture*> layersTopFirst(const Texture& texture) {
-    std::vector<const Texture*> layers;
-    layers.reserve(texture.layersAbove.size() + 1);
-    for (auto it = texture.layersAbove.rbegin(); it != texture.layersAbove.rend(); ++it) layers.push_back(&*it);
-    layers.push_back(&texture);
-    return layers;
-}
-
-// The two textures of a patterned texture's map around the pattern's value at `point`, and the
-// weight of the first, or, for average, all of the map's textures by their weights; sets `local` to
-// the point in the pattern's space, where the entries are looked up.
-struct TextureBlend {
-    const Texture* previous = nullptr;
-    const Texture* current = nullptr;
-    double currentWeight = 1.0;
-    const TextureMap* averaged = nullptr;
-
-    bool empty() const { return !current && !averaged; }
-
-    // Calls visit(texture, weight) for each texture blended, the weights adding up to 1.
-    template <class Visit>
-    void forEach(Visit&& visit) const {
-        if (averaged) {
-            double total = 0.0;
-            for (const auto& entry : averaged->entries) total += entry.value;
-            for (const auto& entry : averaged->entries)
-                if (entry.item) visit(*entry.item, entry.value / total);
-            return;
-        }
-        if (current) visit(*current, previous ? currentWeight : 1.0);
-        if (previous) visit(*previous, 1.0 - currentWeight);
-    }
-};
-TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface, glm::dvec3& local) {
-    const auto& entries = texture.map.entries;
-    TextureBlend blend;
-    if (texture.pattern.kind == PatternKind::UvMapping) {
-        // The texture within is looked up at the surface's (u, v), whatever the point.
-        local = uvPoint(surface);
-        if (!entries.empty()) blend.current = entries[0].item.get();
-        return blend;
-    }
-    local = patternPoint(texture.pattern, point);
-    if (entries.empty()) return blend;
-    if (texture.pattern.kind == PatternKind::Average) {
-        blend.averaged = &texture.map;
-        return blend;
-    }
-    if (texture.pattern.kind == PatternKind::MaterialMap) {
-        if (texture.pattern.image.picture)
-            blend.current = entries[std::size_t(materialIndex(texture.pattern.image, local)) % entries.size()].item.get();
-        else
-            blend.current = entries.front().item.get();
-        return blend;
-    }
-    const double value = patternValue(texture.pattern, local, {}, &surface);
-    const auto neighbours = blendNeighbours(entries, value);
-    blend.current = entries[neighbours.second].item.get();
-    if (neighbours.first != neighbours.second) {
-        blend.previous = entries[neighbours.first].item.get();
-        blend.currentWeight = blendFraction(entries, neighbours, value);
-    }
-    return blend;
-}
 }  // namespace
 
 bool Tracer::Interiors::contains(const Interior* interior) const {
@@ -175,6 +111,7 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
         waves_ = std::make_unique<const WaveSources>(makeWaveSources(scene.globals.numberOfWaves));
         lookup_.waves = waves_.get();
     }
+    if (scene.globals.photons) shootPhotons();
 }
 
 Tracer::WeightedTextures Tracer::texturesAt(const Hit& hit, const glm::dvec3& point, bool fromInside) const {
@@ -500,6 +437,9 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
     double clearness = 1.0;
     const std::vector<const Texture*> layers = layersTopFirst(texture);
     glm::dvec3 topNormal = rawNormal;
+    std::optional<GatheredPhotons> gathered;  // the photons around the hit, found for the first layer
+    RayState lit = state;
+    lit.photonShadows = !photons_.empty() && appearance.photons->collect;
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
         const Finish& finish = layer->finish;
@@ -521,8 +461,9 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
         own += pigment.rgb * finish.emission * layerOpacity;
         if (finish.diffuse != 0.0 || finish.backsideDiffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0) {
             for (std::size_t i = 0; i < scene_.lights.size(); ++i)
-                own += lightContribution(i, finish, point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
+                own += lightContribution(i, finish, point, ray, normal, pigment.rgb, layerOpacity, appearance, lit,
                                          lightCache);
+            own += photonLight(finish, point, ray, normal, rawNormal, pigment.rgb, layerOpacity, appearance, gathered);
         }
         result.rgb += own * filter;
 
@@ -707,7 +648,7 @@ glm::dvec3 Tracer::lightThroughShadows(const LightSource& light, const LightRay&
                                        const glm::dvec3& color, const RayState& state) const {
     if (light.hasAreaLight && light.area.size1 > 0 && light.area.size2 > 0)
         return areaShadow(light, point, color, state);
-    return pointShadow(light, toLight.distance, {point, toLight.direction}, color, state.interiors);
+    return pointShadow(light, toLight.distance, {point, toLight.direction}, color, state.interiors, state.photonShadows);
 }
 
 namespace {
@@ -725,7 +666,8 @@ struct BlockerCache {
 
 // POV-Ray's TracePointLightShadowRay: from the surface towards the light, every object on the way
 // filters the light; an opaque one stops it.
-glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ray, glm::dvec3 color, Interiors interiors) const {
+glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ray, glm::dvec3 color, Interiors interiors,
+                               bool photonShadows) const {
     // The stretch next to the light where nothing can shadow it: the tolerance, or for a projected
     // light all from the projecting object on.
     double margin = kShadowTolerance;
@@ -739,6 +681,7 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     if (blockers.tracer != id_) blockers = {id_, std::vector<std::int64_t>(scene_.lights.size(), -1)};
     std::int64_t& blocker = blockers.byLight[std::size_t(&light - scene_.lights.data())];
     auto filterAt = [&](const Hit& hit) {
+        if (photonShadows && castsPhotonShadow(light, hit.primitive)) return glm::dvec3(0.0);
         const bool fromInside = glm::dot(hit.normal, ray.direction) > 0.0;
         const SurfacePoint surface = surfaceAt(ray, hit, fromInside ? -hit.normal : hit.normal);
         const glm::dvec3 texturePoint = hit.primitive->uvMapping ? uvPoint(surface) : surface.point;
@@ -859,7 +802,8 @@ glm::dvec3 Tracer::areaShadow(const LightSource& light, const glm::dvec3& point,
             if (size2 > 1) offset += axis2 * (cell.y / (size2 - 1) - 0.5);
         }
         const LightRay toSample = lightRay(light, point, offset);
-        known = pointShadow(light, toSample.distance, {point, toSample.direction}, color, state.interiors);
+        known = pointShadow(light, toSample.distance, {point, toSample.direction}, color, state.interiors,
+                            state.photonShadows);
         return *known;
     };
     auto distance = [](const glm::dvec3& a, const glm::dvec3& b) {

@@ -12,6 +12,7 @@
 #include "render/dispersion.h"
 #include "render/media.h"
 #include "render/object_index.h"
+#include "render/photon_map.h"
 #include "scene/scene.h"
 #include "texture/lookup_settings.h"
 #include "texture/wave_sources.h"
@@ -74,6 +75,9 @@ private:
         bool reflected = false;    // a reflection lies on its way
         bool alphaBackground = false;
         SpectralBand band;         // set once a dispersing object has split the light
+        // The lit surface collects photons: clear targets that refract them towards it cast full
+        // shadows, the photons bringing the light instead.
+        bool photonShadows = false;
     };
 
     struct Hit {
@@ -155,7 +159,7 @@ private:
     glm::dvec3 lightThroughShadows(const LightSource& light, const LightRay& toLight, const glm::dvec3& point,
                                    const glm::dvec3& color, const RayState& state) const;
     glm::dvec3 pointShadow(const LightSource& light, double distance, Ray ray, glm::dvec3 color,
-                           Interiors interiors) const;
+                           Interiors interiors, bool photonShadows = false) const;
     glm::dvec3 areaShadow(const LightSource& light, const glm::dvec3& point, const glm::dvec3& color,
                           const RayState& state) const;
     // How much light the surface at the hit lets through (per channel) and the interiors after it.
@@ -173,6 +177,19 @@ private:
         BoundingBox povrayBox;  // as POV-Ray bounds the object, for ties (render/hit_order.h)
     };
     std::vector<Drawn> drawn_;
+    // Photon mapping (photon_tracing.cpp): the photons shot before tracing, the light they bring
+    // to a surface, and the shadows of the objects that send them.
+    struct PhotonPath;
+    void shootPhotons();
+    void shootPhotonsAt(const LightSource& light, const Drawn& target, PhotonPath& path);
+    void tracePhoton(const Ray& ray, const glm::dvec3& color, double weight, const RayState& state, PhotonPath& path) const;
+    void photonSurface(const Ray& ray, const Hit& hit, glm::dvec3 color, double weight, const RayState& state,
+                       PhotonPath& path) const;
+    glm::dvec3 photonLight(const Finish& finish, const glm::dvec3& point, const Ray& eye, const glm::dvec3& normal,
+                           const glm::dvec3& rawNormal, const glm::dvec3& pigment, double layerOpacity,
+                           const Appearance& appearance, std::optional<GatheredPhotons>& gathered) const;
+    bool castsPhotonShadow(const LightSource& light, const SceneObject* primitive) const;
+
     struct NearestHit;
     std::unique_ptr<ObjectIndex> index_;  // over drawn_
     std::uint64_t id_ = 0;                // tells this tracer's per-thread caches from another's
@@ -185,6 +202,7 @@ private:
     // drawn objects whose boxes reach there: the only ones containing() needs to test for them.
     BoundingBox cameraOrigins_;
     std::vector<const Drawn*> aroundCamera_;
+    PhotonMap photons_;
 };
 
 }  // namespace povtrace

@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include <memory>
+#include <optional>
 
 namespace povtrace {
 
@@ -33,8 +34,9 @@ struct AreaLight {
 
 // photons { refraction B reflection B area_light } of a light.
 struct LightPhotons {
-    bool refraction = true;
-    bool reflection = true;
+    // Unset: as each target object says.
+    std::optional<bool> refraction;
+    std::optional<bool> reflection;
     bool areaLight = false;
 };
 

@@ -8,6 +8,7 @@
 #include "scene/copy_on_write.h"
 #include "scene/interior.h"
 #include "scene/light.h"
+#include "scene/photons.h"
 #include "scene/shape.h"
 #include "scene/texture.h"
 #include "scene/transform.h"
@@ -22,10 +23,12 @@ namespace povtrace {
 struct ObjectPhotons {
     bool target = false;  // photons are shot at this object
     double spacingMultiplier = 1.0;
-    bool refraction = false;
-    bool reflection = false;
+    // Unset: as the light says. POV-Ray tells 'off' apart from not given.
+    std::optional<bool> refraction;
+    std::optional<bool> reflection;
     bool collect = true;
     bool passThrough = false;
+    bool given = false;  // written for this object: its children take it over
 };
 
 struct SceneObject {
@@ -64,6 +67,7 @@ struct GlobalSettings {
     // POV-Ray 3.7 starts from the dominant ones (700, 520, 480 nm), not its documented 0.25, 0.18, 0.14.
     glm::dvec3 iridWavelength{0.70, 0.52, 0.48};
     int numberOfWaves = 10;  // the sources of the ripples and waves patterns
+    std::optional<PhotonSettings> photons;  // unset: no photons
 };
 
 struct Scene {
