@@ -346,8 +346,10 @@ void Tracer::photonSurface(const Ray& ray, const Hit& hit, glm::dvec3 color, dou
             if (r == glm::dvec3(0.0)) continue;
             const double exponent = layer.finish->reflection.exponent;
             const glm::dvec3 carried = r * (exponent != 1.0 ? glm::pow(color, glm::dvec3(exponent)) : color);
-            tracePhoton({point, mirrored(ray.direction, layer.normal, rawNormal)}, carried, layer.reflectivity.weight,
-                        state, path);
+            // The reflectivity counts twice in the weight of a reflected photon, as in POV-Ray: the
+            // weight that it has already scaled is scaled by it again.
+            const double mirroredWeight = layer.reflectivity.weight * std::max({r.r, r.g, r.b});
+            tracePhoton({point, mirrored(ray.direction, layer.normal, rawNormal)}, carried, mirroredWeight, state, path);
         }
     }
     path.depth -= hit.distance;
