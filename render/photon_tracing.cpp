@@ -133,6 +133,8 @@ void Tracer::shootPhotonsAt(const LightSource& light, const Drawn& target, Photo
     // The light's cone without its fading: the photons fade by the way they travel instead.
     LightSource cone = light;
     cone.fadePower = 0.0;
+    // A point light's photons all start inside the same objects.
+    const Interiors aroundLight = containing(light.position);
     ShootingJitter jitter(std::uint64_t(&light - scene_.lights.data()) * 1000003u +
                           std::uint64_t(&target - drawn_.data()));
     bool hitOnce = false;
@@ -160,7 +162,7 @@ void Tracer::shootPhotonsAt(const LightSource& light, const Drawn& target, Photo
             if (attenuation < 0.00001) continue;
             RayState state;
             state.image = false;
-            state.interiors = containing(ray.origin);
+            state.interiors = light.parallel ? containing(ray.origin) : aroundLight;
             path.depth = 0.0;
             path.level = 0;
             path.passPrevious = true;
