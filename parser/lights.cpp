@@ -149,7 +149,10 @@ void Parser::parseLightPhotons(LightPhotons& photons) {
         switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
         case Keyword::Refraction: photons.refraction = int(parseFloat()) != 0; break;
         case Keyword::Reflection: photons.reflection = int(parseFloat()) != 0; break;
-        case Keyword::AreaLight: photons.areaLight = true; break;
+        case Keyword::AreaLight:
+            photons.areaLight = true;
+            notRendered(token.location, "light_source photons area_light");  // photons shot from the light's centre only
+            break;
         default: reject(token, "'refraction', 'reflection', 'area_light' or '}'");
         }
     }
