@@ -7,6 +7,7 @@ add_executable(povtrace_unit_tests
   fake_caustics_test.cpp
   dispersion_test.cpp
   photon_map_test.cpp
+  photon_settings_test.cpp
   media_test.cpp
   diagnostic_test.cpp
   options_test.cpp
