@@ -12,9 +12,8 @@ void Parser::parsePhotonSettings(PhotonSettings& photons) {
     for (;;) {
         const Token token = take();
         if (token.is(TokenKind::RightBrace)) return;
-        // What the photon pass does not do yet: estimating the spacing for a count, media photons,
-        // photon map files.
-        if (token.is(Keyword::Count_) || token.is(Keyword::Media) || token.is(Keyword::SaveFile) || token.is(Keyword::LoadFile))
+        // What the photon pass does not do yet: media photons, photon map files.
+        if (token.is(Keyword::Media) || token.is(Keyword::SaveFile) || token.is(Keyword::LoadFile))
             notRendered(token.location, "photons " + token.text);
         switch (token.kind == TokenKind::Keyword ? token.keyword : Keyword::None) {
         case Keyword::Spacing: photons.spacing = parseFloat(); break;

@@ -67,7 +67,8 @@ glm::dvec3 mirrored(const glm::dvec3& direction, const glm::dvec3& normal, const
 struct Tracer::PhotonPath {
     const LightSource* light = nullptr;
     const SceneObject* target = nullptr;
-    double spread = 0.0;  // the angle (or, for a parallel light, the distance) between photons
+    double spacing = 0.0;  // between photons where they land, as given or worked out from a count
+    double spread = 0.0;   // the angle (or, for a parallel light, the distance) between photons
     double depth = 0.0;   // how far the photon has come from the light
     int level = 0;
     int maxLevel = 5;
@@ -80,12 +81,15 @@ struct Tracer::PhotonPath {
 };
 
 void Tracer::shootPhotons() {
-    const PhotonSettings& settings = *scene_.globals.photons;
-    if (settings.spacing <= 0.0) return;  // count N (an estimate of the spacing) is not done yet
-    PhotonPath path;
-    path.map = &photons_;
-    path.maxLevel = settings.maxTraceLevel.value_or(scene_.globals.maxTraceLevel);
-    path.adcBailout = settings.adcBailout.value_or(scene_.globals.adcBailout);
+    PhotonSettings settings = *scene_.globals.photons;
+    // Which light shoots at which target: one of them says refraction (or reflection) on, and
+    // neither says off.
+    struct Combo {
+        const LightSource* light;
+        const Drawn* target;
+        bool refracts, reflects;
+    };
+    std::vector<Combo> combos;
     for (const LightSource& light : scene_.lights) {
         for (const Drawn& drawn : drawn_) {
             const ObjectPhotons& photons = drawn.object->photons;
@@ -94,11 +98,35 @@ void Tracer::shootPhotons() {
                                   photons.refraction.value_or(true) && light.photons.refraction.value_or(true);
             const bool reflects = (photons.reflection.value_or(false) || light.photons.reflection.value_or(false)) &&
                                   photons.reflection.value_or(true) && light.photons.reflection.value_or(true);
-            if (!refracts && !reflects) continue;
-            path.light = &light;
-            path.target = drawn.object;
-            shootPhotonsAt(light, drawn, path);
+            if (refracts || reflects) combos.push_back({&light, &drawn, refracts, reflects});
         }
+    }
+    if (settings.spacing <= 0.0 && settings.count > 0) {
+        // count N: POV-Ray's guess of how many photons a spacing of 1 gives (the targets' bounding
+        // discs over the spacing squared, more for targets that split photons, half of them missing),
+        // and the spacing scaled so that the guess comes to N.
+        double estimate = 0.0;
+        for (const Combo& combo : combos) {
+            if (combo.light->shadowless) continue;
+            const double radius = glm::length(combo.target->povrayBox.maximum - combo.target->povrayBox.minimum) / 2.0;
+            double x = radius / combo.target->object->photons.spacingMultiplier;
+            x = x * x * kPi;
+            if (combo.refracts && combo.reflects) x *= 1.5;
+            if (combo.target->object->photons.collect && combo.refracts) x *= combo.reflects ? 3.0 : 2.0;
+            estimate += 0.5 * x;
+        }
+        settings.spacing = std::sqrt(estimate / double(settings.count));
+    }
+    if (settings.spacing <= 0.0) return;
+    PhotonPath path;
+    path.map = &photons_;
+    path.spacing = settings.spacing;
+    path.maxLevel = settings.maxTraceLevel.value_or(scene_.globals.maxTraceLevel);
+    path.adcBailout = settings.adcBailout.value_or(scene_.globals.adcBailout);
+    for (const Combo& combo : combos) {
+        path.light = combo.light;
+        path.target = combo.target->object;
+        shootPhotonsAt(*combo.light, *combo.target, path);
     }
     photons_.build(settings);
 }
@@ -121,7 +149,7 @@ void Tracer::shootPhotonsAt(const LightSource& light, const Drawn& target, Photo
         toCentre = {0, 0, 1};
     }
 
-    double spread = target.object->photons.spacingMultiplier * settings.spacing;
+    double spread = target.object->photons.spacingMultiplier * path.spacing;
     if (!light.parallel) spread /= distance;
     if (spread <= 0.0) return;
     const double dtheta = light.parallel ? spread : std::atan(spread);
