@@ -1,7 +1,8 @@
 // Photon mapping as POV-Ray 3.7 does it: before the picture is traced, each light shoots photons in
 // rings across the bounding sphere of each target object; those the targets bend or mirror are kept
 // where they land, and when the picture is traced the photons near a surface light it in place of
-// the light the targets held back. Only surface photons (no media photons, no global map).
+// the light the targets held back. Surface photons only: no media photons, no photons from an area
+// light's grid, no photon map files.
 
 #include "render/tracer.h"
 
@@ -242,7 +243,6 @@ void Tracer::photonSurface(const Ray& ray, const Hit& hit, glm::dvec3 color, dou
     const Appearance& appearance = appearances_.of(hit.primitive);
     const ObjectPhotons& photons = *appearance.photons;
     const LightSource& light = *path.light;
-    const PhotonSettings& settings = *scene_.globals.photons;
     glm::dvec3 rawNormal = hit.normal;
     const bool fromInside = glm::dot(rawNormal, ray.direction) > 0.0;
     if (fromInside) rawNormal = -rawNormal;
@@ -383,7 +383,6 @@ void Tracer::photonSurface(const Ray& ray, const Hit& hit, glm::dvec3 color, dou
         }
     }
     path.depth -= hit.distance;
-    (void)settings;
 }
 
 // POV-Ray's ComputePhotonDiffuseLight: each photon near the point lights the layer as a light from
