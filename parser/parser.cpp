@@ -265,6 +265,7 @@ void Parser::placeInScene(SceneObject object) {
         child.noReflection = child.noReflection || object.noReflection;
         child.doubleIlluminate = child.doubleIlluminate || object.doubleIlluminate;
         child.noRadiosity = child.noRadiosity || object.noRadiosity;
+        if (object.photons.given && !child.photons.given) child.photons = object.photons;
         placeInScene(std::move(child));
     }
 }
@@ -658,7 +659,7 @@ void Parser::parseGlobalSettings() {
         case Keyword::HfGray16: if (beginsFloat(peekOperator())) parseExpression(); break;
         case Keyword::Charset: utf8Charset_ = take().is(Keyword::Utf8); break;
         case Keyword::Radiosity: parseRadiositySettings(token); break;
-        case Keyword::Photons:
+        case Keyword::Photons: parsePhotonSettings(globals.photons.emplace()); break;
         case Keyword::Subsurface: skipBlock(token); break;
         default: reject(token, "a global setting or '}'");
         }

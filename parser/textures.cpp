@@ -1491,7 +1491,6 @@ void Parser::parseInterior(Interior& interior) {
         case Keyword::Ior: interior.ior = parseFloat(); break;
         case Keyword::Dispersion:
             interior.dispersion = parseFloat();
-            notRendered(token.location, "dispersion");
             break;
         case Keyword::DispersionSamples:
             interior.dispersionSamples = int(parseFloat());
@@ -1499,7 +1498,6 @@ void Parser::parseInterior(Interior& interior) {
             break;
         case Keyword::Caustics:
             interior.caustics = parseFloat();
-            notRendered(token.location, "caustics");
             break;
         case Keyword::FadeColor: case Keyword::FadeColour: interior.fadeColor = parseColor().rgb; break;
         case Keyword::FadeDistance: interior.fadeDistance = parseFloat(); break;

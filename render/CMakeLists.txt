@@ -4,6 +4,8 @@ add_library(povtrace_render STATIC
   atmosphere.cpp
   camera_rays.cpp
   chi_square.cpp
+  dispersion.cpp
+  fake_caustics.cpp
   focal_blur.cpp
   finish_terms.cpp
   hit_order.cpp
@@ -11,7 +13,10 @@ add_library(povtrace_render STATIC
   light_ray.cpp
   media.cpp
   object_index.cpp
+  photon_map.cpp
+  photon_tracing.cpp
   projected_light.cpp
+  texture_blend.cpp
   tracer.cpp
   gamma.cpp
   jitter.cpp

@@ -7,12 +7,14 @@
 #include "render/area_light_jitter.h"
 #include "render/atmosphere.h"
 #include "render/camera_rays.h"
+#include "render/fake_caustics.h"
 #include "render/finish_terms.h"
 #include "render/gamma.h"
 #include "render/hit_order.h"
 #include "render/iridescence.h"
 #include "render/light_ray.h"
 #include "render/projected_light.h"
+#include "render/texture_blend.h"
 #include "texture/blend_search.h"
 #include "texture/image_lookup.h"
 #include "texture/normal_perturbation.h"
@@ -51,71 +53,6 @@ double nextUp(double d) {
     return std::bit_cast<double>(std::bit_cast<std::uint64_t>(d) + 1);
 }
 
-// The layers of a texture as POV-Ray lists them: the one drawn on top first.
-using Layers = SmallVector<const Texture*, 4>;
-Layers layersTopFirst(const Texture& texture) {
-    Layers layers;
-    for (auto it = texture.layersAbove.rbegin(); it != texture.layersAbove.rend(); ++it) layers.push_back(&*it);
-    layers.push_back(&texture);
-    return layers;
-}
-
-// The two textures of a patterned texture's map around the pattern's value at `point`, and the
-// weight of the first, or, for average, all of the map's textures by their weights; sets `local` to
-// the point in the pattern's space, where the entries are looked up.
-struct TextureBlend {
-    const Texture* previous = nullptr;
-    const Texture* current = nullptr;
-    double currentWeight = 1.0;
-    const TextureMap* averaged = nullptr;
-
-    bool empty() const { return !current && !averaged; }
-
-    // Calls visit(texture, weight) for each texture blended, the weights adding up to 1.
-    template <class Visit>
-    void forEach(Visit&& visit) const {
-        if (averaged) {
-            double total = 0.0;
-            for (const auto& entry : averaged->entries) total += entry.value;
-            for (const auto& entry : averaged->entries)
-                if (entry.item) visit(*entry.item, entry.value / total);
-            return;
-        }
-        if (current) visit(*current, previous ? currentWeight : 1.0);
-        if (previous) visit(*previous, 1.0 - currentWeight);
-    }
-};
-TextureBlend blendAt(const Texture& texture, const glm::dvec3& point, const SurfacePoint& surface, glm::dvec3& local) {
-    const auto& entries = texture.map.entries;
-    TextureBlend blend;
-    if (texture.pattern.kind == PatternKind::UvMapping) {
-        // The texture within is looked up at the surface's (u, v), whatever the point.
-        local = uvPoint(surface);
-        if (!entries.empty()) blend.current = entries[0].item.get();
-        return blend;
-    }
-    local = patternPoint(texture.pattern, point);
-    if (entries.empty()) return blend;
-    if (texture.pattern.kind == PatternKind::Average) {
-        blend.averaged = &texture.map;
-        return blend;
-    }
-    if (texture.pattern.kind == PatternKind::MaterialMap) {
-        if (texture.pattern.parameters->image.picture)
-            blend.current = entries[std::size_t(materialIndex(texture.pattern.parameters->image, local)) % entries.size()].item.get();
-        else
-            blend.current = entries.front().item.get();
-        return blend;
-    }
-    const double value = patternValue(texture.pattern, local, {}, &surface);
-    const auto neighbours = blendNeighbours(entries, value);
-    blend.current = entries[neighbours.second].item.get();
-    if (neighbours.first != neighbours.second) {
-        blend.previous = entries[neighbours.first].item.get();
-        blend.currentWeight = blendFraction(entries, neighbours, value);
-    }
-    return blend;
-}
 }  // namespace
 
 bool Tracer::Interiors::contains(const Interior* interior) const {
@@ -184,6 +121,7 @@ Tracer::Tracer(const Scene& scene, bool alphaBackground)
         waves_ = std::make_unique<const WaveSources>(makeWaveSources(scene.globals.numberOfWaves));
         lookup_.waves = waves_.get();
     }
+    if (scene.globals.photons) shootPhotons();
 }
 
 Tracer::WeightedTextures Tracer::texturesAt(const Hit& hit, const glm::dvec3& point, bool fromInside) const {
@@ -515,9 +453,12 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
     Radiance result;
     glm::dvec3 filter(1.0);  // what of the light from behind gets through the layers so far
     double clearness = 1.0;
-    const Layers layers = layersTopFirst(texture);
+    const TextureLayers layers = layersTopFirst(texture);
     glm::dvec3 topNormal = rawNormal;
     std::optional<glm::dvec3> gathered, gatheredBehind;  // radiosity's light here, and behind the surface
+    std::optional<GatheredPhotons> photonsHere;  // the photons around the hit, found for the first layer
+    RayState litState = state;
+    litState.photonShadows = !photons_.empty() && appearance.photons->collect;
     for (const Texture* layer : layers) {
         if (clearness <= adcBailout) break;
         const Finish& finish = layer->finish;
@@ -559,8 +500,9 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
         const bool lit = !radiosity_ || !radiosity_->pretracing() || state.radiosityRay;
         if (lit && (finish.diffuse != 0.0 || finish.backsideDiffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0)) {
             for (std::size_t i = 0; i < scene_.lights.size(); ++i)
-                own += lightContribution(i, finish, point, ray, normal, pigment.rgb, layerOpacity, appearance, state,
+                own += lightContribution(i, finish, point, ray, normal, pigment.rgb, layerOpacity, appearance, litState,
                                          lightCache);
+            own += photonLight(finish, point, ray, normal, rawNormal, pigment.rgb, layerOpacity, appearance, photonsHere);
         }
         result.rgb += own * filter;
 
@@ -704,37 +646,64 @@ Tracer::Radiance Tracer::refract(const Finish& finish, const Interior* interior,
                                  const glm::dvec3& normal, const glm::dvec3& rawNormal, double weight,
                                  const RayState& state, bool& totalReflection) const {
     // Which side of which interior the ray goes to. Nested objects count as outside the ones around
-    // them; where objects overlap, the overlap belongs to the one entered last.
+    // them; where objects overlap, the overlap belongs to the one entered last. The dispersions
+    // pair up as the indices do.
     RayState next = state;
     double ior = 1.0;
+    double dispersion = 1.0;
+    int bands = interior->dispersionSamples;
     Interiors& inside = next.interiors;
     if (inside.empty()) {
         inside.enter(interior);
         ior = 1.0 / interior->ior;
+        dispersion = 1.0 / interior->dispersion;
     } else if (inside.innermost() == interior) {
         inside.leave(interior);
-        ior = inside.empty() ? interior->ior : interior->ior / inside.innermost()->ior;
+        if (inside.empty()) {
+            ior = interior->ior;
+            dispersion = interior->dispersion;
+        } else {
+            ior = interior->ior / inside.innermost()->ior;
+            dispersion = interior->dispersion / inside.innermost()->dispersion;
+            bands = std::max(bands, inside.innermost()->dispersionSamples);
+        }
     } else if (inside.leave(interior)) {
         ior = 1.0;
     } else {
         ior = inside.innermost()->ior / interior->ior;
+        dispersion = inside.innermost()->dispersion / interior->dispersion;
         inside.enter(interior);
     }
     totalReflection = false;
-    if (std::fabs(ior - 1.0) < kEpsilon) return traceRay({point, ray.direction}, weight, next, RayKind::Transmitted);
+    if (std::fabs(ior - 1.0) < kEpsilon && std::fabs(dispersion - 1.0) < kEpsilon)
+        return traceRay({point, ray.direction}, weight, next, RayKind::Transmitted);
 
     double n = glm::dot(ray.direction, normal);
     glm::dvec3 facing = normal;
     if (n <= 0.0) n = -n;
     else facing = -normal;
     // Heckbert's method.
-    double t = 1.0 + ior * ior * (n * n - 1.0);
-    if (t < 0.0) {
-        totalReflection = true;
-        return reflect(finish, point, ray, normal, rawNormal, weight, state);
+    const auto bend = [&](double ratio, const RayState& along, bool& reflected) {
+        double t = 1.0 + ratio * ratio * (n * n - 1.0);
+        if (t < 0.0) {
+            reflected = true;
+            return reflect(finish, point, ray, normal, rawNormal, weight, state);
+        }
+        t = ratio * n - std::sqrt(t);
+        return traceRay({point, ratio * ray.direction + t * facing}, weight, along, RayKind::Refracted);
+    };
+    if (std::fabs(dispersion - 1.0) < kEpsilon) return bend(ior, next, totalReflection);
+    if (state.band.monochromatic()) return bend(state.band.ior(ior, dispersion), next, totalReflection);
+    // White light splits: each band bends by its own index and is seen in its own hue. POV-Ray
+    // treats a band's total internal reflection as light let through, and the sum as opaque.
+    Radiance sum;
+    for (int band = 0; band < bands; ++band) {
+        next.band = SpectralBand::of(band, bands);
+        bool reflected = false;
+        sum.rgb += bend(next.band.ior(ior, dispersion), next, reflected).rgb * next.band.hue();
     }
-    t = ior * n - std::sqrt(t);
-    return traceRay({point, ior * ray.direction + t * facing}, weight, next, RayKind::Refracted);
+    sum.rgb /= double(bands);
+    return sum;
 }
 
 glm::dvec3 Tracer::lightThroughShadows(const LightSource& light, const LightRay& toLight, const glm::dvec3& point,
@@ -743,7 +712,7 @@ glm::dvec3 Tracer::lightThroughShadows(const LightSource& light, const LightRay&
     // off in the quality its gathering traces with).
     if (light.hasAreaLight && light.area.size1 > 0 && light.area.size2 > 0 && !state.radiosityRay)
         return areaShadow(light, point, color, state);
-    return pointShadow(light, toLight.distance, {point, toLight.direction}, color, state.interiors);
+    return pointShadow(light, toLight.distance, {point, toLight.direction}, color, state.interiors, state.photonShadows);
 }
 
 namespace {
@@ -761,7 +730,8 @@ struct BlockerCache {
 
 // POV-Ray's TracePointLightShadowRay: from the surface towards the light, every object on the way
 // filters the light; an opaque one stops it.
-glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ray, glm::dvec3 color, Interiors interiors) const {
+glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ray, glm::dvec3 color, Interiors interiors,
+                               bool photonShadows) const {
     // The stretch next to the light where nothing can shadow it: the tolerance, or for a projected
     // light all from the projecting object on.
     double margin = kShadowTolerance;
@@ -775,6 +745,7 @@ glm::dvec3 Tracer::pointShadow(const LightSource& light, double distance, Ray ra
     if (blockers.tracer != id_) blockers = {id_, std::vector<std::int64_t>(scene_.lights.size(), -1)};
     std::int64_t& blocker = blockers.byLight[std::size_t(&light - scene_.lights.data())];
     auto filterAt = [&](const Hit& hit) {
+        if (photonShadows && castsPhotonShadow(light, hit.primitive)) return glm::dvec3(0.0);
         const bool fromInside = glm::dot(hit.normal, ray.direction) > 0.0;
         const SurfacePoint surface = surfaceAt(ray, hit, fromInside ? -hit.normal : hit.normal);
         const glm::dvec3 texturePoint = hit.primitive->uvMapping ? uvPoint(surface) : surface.point;
@@ -849,10 +820,17 @@ glm::dvec3 Tracer::shadowFilter(const Texture& texture, const glm::dvec3& point,
         blend.forEach([&](const Texture& blended, double w) { through += w * shadowFilter(blended, local, surface, hit, interiors); });
         return through;
     }
-    glm::dvec3 through(1.0);
-    for (const Texture* layer : layersTopFirst(texture))
-        through *= transmittance(pigmentColor(layer->pigment, point, lookup_, &surface));
     const Interior* interior = appearances_.of(hit.primitive).interior;
+    const double caustics = interior ? interior->caustics : 0.0;
+    glm::dvec3 through(1.0);
+    for (const Texture* layer : layersTopFirst(texture)) {
+        through *= transmittance(pigmentColor(layer->pigment, point, lookup_, &surface));
+        if (caustics != 0.0) {
+            const glm::dvec3 normal =
+                layer->normal ? bentInMaps(*layer->normal, point, surface, surface.normal, nullptr) : surface.normal;
+            through *= fakeCausticsGain(caustics, normal, surface.rayDirection);
+        }
+    }
     if (interiors.contains(interior)) through *= interiorFade(*interior, hit.distance, true);
     return through;
 }
@@ -888,7 +866,8 @@ glm::dvec3 Tracer::areaShadow(const LightSource& light, const glm::dvec3& point,
             if (size2 > 1) offset += axis2 * (cell.y / (size2 - 1) - 0.5);
         }
         const LightRay toSample = lightRay(light, point, offset);
-        known = pointShadow(light, toSample.distance, {point, toSample.direction}, color, state.interiors);
+        known = pointShadow(light, toSample.distance, {point, toSample.direction}, color, state.interiors,
+                            state.photonShadows);
         return *known;
     };
     auto distance = [](const glm::dvec3& a, const glm::dvec3& b) {

@@ -4,6 +4,10 @@ include(GoogleTest)
 add_executable(povtrace_unit_tests
   lexer_test.cpp
   iridescence_test.cpp
+  fake_caustics_test.cpp
+  dispersion_test.cpp
+  photon_map_test.cpp
+  photon_settings_test.cpp
   media_test.cpp
   radiosity_test.cpp
   diagnostic_test.cpp

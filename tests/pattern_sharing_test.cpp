@@ -86,7 +86,7 @@ TEST(PatternSharing, TheSceneModelStaysSmall) {
     EXPECT_LE(sizeof(Normal), 128u);
     EXPECT_LE(sizeof(Finish), 272u);
     EXPECT_LE(sizeof(Texture), 568u);
-    EXPECT_LE(sizeof(SceneObject), 880u);
+    EXPECT_LE(sizeof(SceneObject), 888u);  // 880 before its Transform kept whether it is the identity
 }
 
 }  // namespace
