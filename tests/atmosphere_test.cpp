@@ -8,6 +8,8 @@
 #include "parser/parser.h"
 #include "render/atmosphere.h"
 
+#include "tests/scene_text.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,11 +22,7 @@ namespace {
 constexpr double kTolerance = 1e-12;
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-Scene parse(const std::string& text) {
-    SourceManager sources;
-    const FileId file = sources.add("atmosphere_test.pov", "#version 3.7;\n" + text);
-    return parseScene(sources, file, ParseOptions{}).scene;
-}
+Scene parse(const std::string& text) { return parseSceneText(text).scene; }
 
 void expectColor(const Color& actual, const glm::dvec3& rgb, double filter, double transmit) {
     EXPECT_NEAR(actual.rgb.r, rgb.r, kTolerance);

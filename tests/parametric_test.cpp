@@ -8,6 +8,8 @@
 #include "parser/parser.h"
 
 #include <glm/geometric.hpp>
+#include "tests/scene_text.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,11 +18,7 @@
 namespace povtrace {
 namespace {
 
-Scene parse(const std::string& text) {
-    SourceManager sources;
-    const FileId file = sources.add("parametric_test.pov", "#version 3.7;\n" + text);
-    return parseScene(sources, file, ParseOptions{}).scene;
-}
+Scene parse(const std::string& text) { return parseSceneText(text).scene; }
 
 const char* kPlane =
     "parametric { function { u }, function { v }, function { 0 } <-1, -1>, <1, 1>\n"

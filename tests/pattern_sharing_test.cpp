@@ -5,6 +5,8 @@
 #include "parser/parser.h"
 #include "scene/texture_transform.h"
 
+#include "tests/scene_text.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -12,11 +14,7 @@
 namespace povtrace {
 namespace {
 
-Scene parse(const std::string& text) {
-    SourceManager sources;
-    const FileId file = sources.add("pattern_sharing_test.pov", "#version 3.7;\n" + text);
-    return parseScene(sources, file, ParseOptions{}).scene;
-}
+Scene parse(const std::string& text) { return parseSceneText(text).scene; }
 
 const Pattern& pigmentPattern(const Scene& scene, std::size_t object) {
     return scene.objects.at(object).texture->top().pigment.pattern;

@@ -4,6 +4,8 @@
 #include "lexer/source.h"
 #include "parser/parser.h"
 
+#include "tests/scene_text.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -11,11 +13,7 @@
 namespace povtrace {
 namespace {
 
-Scene parse(const std::string& text) {
-    SourceManager sources;
-    const FileId file = sources.add("photon_settings_test.pov", "#version 3.7;\n" + text);
-    return parseScene(sources, file, ParseOptions{}).scene;
-}
+Scene parse(const std::string& text) { return parseSceneText(text).scene; }
 
 TEST(PhotonSettings, NoBlockNoPhotons) {
     EXPECT_FALSE(parse("global_settings { assumed_gamma 1 }\n").globals.photons.has_value());

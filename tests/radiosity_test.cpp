@@ -11,6 +11,8 @@
 #include "render/radiosity_pretrace.h"
 
 #include <glm/geometric.hpp>
+#include "tests/scene_text.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -190,11 +192,7 @@ TEST(RadiosityPretrace, PositionsStartEachSquareAndSitAtItsMiddle) {
     EXPECT_NEAR(at[0].second, 2.7, 1e-9);
 }
 
-Scene parse(const std::string& text) {
-    SourceManager sources;
-    const FileId file = sources.add("radiosity_test.pov", "#version 3.7;\n" + text);
-    return parseScene(sources, file, ParseOptions{}).scene;
-}
+Scene parse(const std::string& text) { return parseSceneText(text).scene; }
 
 TEST(RadiositySettingsParse, DefaultsAndValues) {
     EXPECT_FALSE(parse("global_settings { assumed_gamma 1 }").globals.radiosity);

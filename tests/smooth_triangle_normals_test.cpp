@@ -5,6 +5,8 @@
 #include "lexer/source.h"
 #include "parser/parser.h"
 
+#include "tests/scene_text.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,11 +15,7 @@
 namespace povtrace {
 namespace {
 
-Scene parse(const std::string& text) {
-    SourceManager sources;
-    const FileId file = sources.add("smooth_triangle_normals_test.pov", "#version 3.7;\n" + text);
-    return parseScene(sources, file, ParseOptions{}).scene;
-}
+Scene parse(const std::string& text) { return parseSceneText(text).scene; }
 
 void expectNear(const glm::dvec3& actual, const glm::dvec3& expected) {
     EXPECT_NEAR(actual.x, expected.x, 1e-12);

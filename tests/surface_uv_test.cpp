@@ -8,6 +8,8 @@
 #include "texture/normal_perturbation.h"
 #include "texture/pigment_color.h"
 
+#include "tests/scene_text.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -18,11 +20,7 @@
 namespace povtrace {
 namespace {
 
-Scene parse(const std::string& text) {
-    SourceManager sources;
-    const FileId file = sources.add("surface_uv_test.pov", "#version 3.7;\n" + text);
-    return parseScene(sources, file, ParseOptions{}).scene;
-}
+Scene parse(const std::string& text) { return parseSceneText(text).scene; }
 
 void expectUv(const glm::dvec2& uv, double u, double v) {
     EXPECT_NEAR(uv.x, u, 1e-12);
