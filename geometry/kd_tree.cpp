@@ -416,7 +416,9 @@ struct Mailbox {
 };
 
 struct WalksOfThisThread {
-    std::vector<std::unique_ptr<Mailbox>> byDepth;  // pointers: a deeper walk may add one while this one runs
+    // Pointers, since a deeper walk may add one while this one runs; each mailbox on cache lines of its
+    // own, since every walk writes its stamp.
+    std::vector<std::unique_ptr<OwnCacheLines<Mailbox>>> byDepth;
     std::size_t depth = 0;
 };
 
@@ -424,8 +426,8 @@ struct WalksOfThisThread {
 
 KdTree::Walk::Walk(std::size_t items) {
     WalksOfThisThread& walks = perThread<WalksOfThisThread>();
-    if (walks.depth == walks.byDepth.size()) walks.byDepth.push_back(std::make_unique<Mailbox>());
-    Mailbox& mailbox = *walks.byDepth[walks.depth++];
+    if (walks.depth == walks.byDepth.size()) walks.byDepth.push_back(std::make_unique<OwnCacheLines<Mailbox>>());
+    Mailbox& mailbox = walks.byDepth[walks.depth++]->value;
     // Stamps of other walks are all older than this walk's; new entries, 0, are older still.
     if (mailbox.stamps.size() < items) mailbox.stamps.resize(items, 0);
     if (++mailbox.current == 0) {  // the stamps wrapped round: start afresh

@@ -10,11 +10,19 @@
 
 namespace povtrace {
 
+// A value alone on its cache lines. Each thread's scratch is written on every ray; two threads' small
+// values side by side on the heap would share a line, and each write would take it from the other
+// core (false sharing: it made two threads slower than one on CSG).
+template <typename T>
+struct alignas(64) OwnCacheLines {
+    T value{};
+};
+
 // One T per thread for each distinct Tag (so two uses of the same T do not share).
 template <typename T, typename Tag = T>
 T& perThread() {
     thread_local T* value = nullptr;
-    if (!value) value = new T();
+    if (!value) value = &(new OwnCacheLines<T>())->value;
     return *value;
 }
 

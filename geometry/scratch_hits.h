@@ -24,11 +24,12 @@ public:
 private:
     struct Pool {
         // Each list on the heap: a deeper level adding its list leaves the shallower levels' where they are.
-        std::vector<std::unique_ptr<std::vector<Hit>>> lists;
+        // Each list on cache lines of its own too: its size changes with every hit.
+        std::vector<std::unique_ptr<OwnCacheLines<std::vector<Hit>>>> lists;
         std::size_t depth = 0;
         std::vector<Hit>& take() {
-            if (depth == lists.size()) lists.push_back(std::make_unique<std::vector<Hit>>());
-            return *lists[depth++];
+            if (depth == lists.size()) lists.push_back(std::make_unique<OwnCacheLines<std::vector<Hit>>>());
+            return lists[depth++]->value;
         }
     };
     Pool& pool_;
