@@ -374,7 +374,7 @@ struct KdTree::Builder {
     }
 };
 
-KdTree::KdTree(const std::vector<BoundingBox>& boxes)  {
+KdTree::KdTree(const std::vector<BoundingBox>& boxes) {
     shape_.items = boxes.size();
     if (boxes.empty()) return;
     Builder builder;

@@ -195,7 +195,7 @@ Tracer::Radiance Tracer::traceRay(const Ray& ray, double weight, const RayState&
                                   double* depth) const {
     if (depth) *depth = kInfinity;
     if (state.level >= std::max(scene_.globals.maxTraceLevel, state.maxLevel) ||
-        weight < (state.adcBailout >= 0.0 ? state.adcBailout : scene_.globals.adcBailout))
+        weight < adcBailoutOf(state))
         return {};
     threadStatistics().countRay(kind);
     Hit hit;
@@ -483,7 +483,7 @@ Tracer::Radiance Tracer::litLayers(const Texture& texture, const glm::dvec3& tex
         if (radiosity_ && radiosity_->gathers(state.radiosityBounce)) {
             // Gathered once per texture and side, where it first counts for more than adc_bailout;
             // `diffuse A, B` gathers behind the surface too, for B.
-            const double bailout = state.adcBailout >= 0.0 ? state.adcBailout : adcBailout;
+            const double bailout = adcBailoutOf(state);
             const auto addGathered = [&](std::optional<glm::dvec3>& light, double amount, double side) {
                 if (!light) {
                     const double most = greyscale(filter * pigment.rgb) * layerOpacity * amount;

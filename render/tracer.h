@@ -119,6 +119,10 @@ private:
     // surface that does not bend it) does not count as a new trace level.
     // `depth`, where given, is set to the distance to the surface met (infinite for none).
     Radiance traceRay(const Ray& ray, double weight, const RayState& state, RayKind kind, double* depth = nullptr) const;
+    // The adc_bailout the ray stops at: radiosity's for its own rays, else the scene's.
+    double adcBailoutOf(const RayState& state) const {
+        return state.adcBailout >= 0.0 ? state.adcBailout : scene_.globals.adcBailout;
+    }
     // Radiosity's rays pass media by unless its `media on` says otherwise.
     bool seesMedia(const RayState& state) const;
     // The light radiosity gathers at a surface (render/radiosity.h), its rays traced from `state`.

@@ -4,7 +4,6 @@
 // are worked out by hand from those formulas; each test says how.
 
 #include "lexer/diagnostic.h"
-#include "lexer/source.h"
 #include "parser/parser.h"
 #include "render/atmosphere.h"
 

@@ -1,9 +1,10 @@
 // camera { normal { ... } }: each ray's direction bent as a surface normal, the pattern looked up at
 // the ray's screen position.
 
-#include "lexer/source.h"
 #include "parser/parser.h"
 #include "render/camera_rays.h"
+
+#include "tests/scene_text.h"
 
 #include <gtest/gtest.h>
 
@@ -14,11 +15,7 @@
 namespace povtrace {
 namespace {
 
-ParseResult parse(const std::string& text) {
-    SourceManager sources;
-    const FileId file = sources.add("camera_normal_test.pov", "#version 3.7; " + text);
-    return parseScene(sources, file, ParseOptions{});
-}
+ParseResult parse(const std::string& text) { return parseSceneText(text); }
 
 TEST(CameraNormal, IsParsedAndRenderedWithoutAWarning) {
     const ParseResult result = parse("camera { location 0 look_at z normal { quilted 0.5 scale 2 } }");

@@ -4,7 +4,6 @@
 
 #include "geometry/intersect.h"
 #include "geometry/parametric_hits.h"
-#include "lexer/source.h"
 #include "parser/parser.h"
 
 #include <glm/geometric.hpp>

@@ -1,7 +1,6 @@
 // A pattern's kind parameters and warps are shared by its copies until one of them is changed
 // (scene/pattern.h): copies stay cheap and small, and changing one never changes another.
 
-#include "lexer/source.h"
 #include "parser/parser.h"
 #include "scene/texture_transform.h"
 

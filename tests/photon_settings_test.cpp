@@ -1,7 +1,6 @@
 // global_settings { photons { } } and the photons blocks of objects and lights, as parsed: POV-Ray's
 // defaults where nothing is said, and 'off' told apart from not given.
 
-#include "lexer/source.h"
 #include "parser/parser.h"
 
 #include "tests/scene_text.h"

@@ -3,7 +3,6 @@
 // the pretrace's spacings, and what the parser reads from global_settings { radiosity { } }.
 
 #include "lexer/diagnostic.h"
-#include "lexer/source.h"
 #include "parser/parser.h"
 #include "render/radiosity.h"
 #include "render/radiosity_cache.h"

@@ -2,7 +2,6 @@
 // outweigh a short one in the blend across the triangle), and a zero mesh2 normal made <1, 0, 0>;
 // a lone smooth triangle whose normals disagree about its side is degenerate.
 #include "geometry/shape_hits.h"
-#include "lexer/source.h"
 #include "parser/parser.h"
 
 #include "tests/scene_text.h"

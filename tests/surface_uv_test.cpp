@@ -3,7 +3,6 @@
 
 #include "geometry/intersect.h"
 #include "geometry/surface_uv.h"
-#include "lexer/source.h"
 #include "parser/parser.h"
 #include "texture/normal_perturbation.h"
 #include "texture/pigment_color.h"

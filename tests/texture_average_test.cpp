@@ -1,9 +1,7 @@
 // texture { average texture_map { ... } }: every texture of the map at once, each by its weight over
 // the weights' sum (POV-Ray's ComputeAverageTextureColours), in the colour and in shadows alike.
 
-#include "lexer/source.h"
-#include "parser/parser.h"
-#include "render/renderer.h"
+#include "tests/ambient_pixel.h"
 
 #include <gtest/gtest.h>
 
@@ -12,20 +10,8 @@
 namespace povtrace {
 namespace {
 
-// One pixel looking straight at a plane lit only by its ambient light (ambient 1): the pixel is the
-// plane's pigment as its texture blends it.
-glm::vec4 pixelOf(const std::string& texture) {
-    SourceManager sources;
-    const FileId file = sources.add("texture_average_test.pov",
-                                    "#version 3.7;\nglobal_settings { assumed_gamma 1 ambient_light 1 }\n"
-                                    "camera { orthographic location <0, 0, -1> look_at 0 right x up y }\n"
-                                    "plane { z, 0 texture { " + texture + " } }\n");
-    const Scene scene = parseScene(sources, file, ParseOptions{}).scene;
-    RenderSettings settings;
-    settings.width = settings.height = 1;
-    settings.threads = 1;
-    return render(scene, settings).at(0, 0);
-}
+// The plane's pigment as its texture blends it.
+glm::vec4 pixelOf(const std::string& texture) { return ambientPixelOf("plane { z, 0 texture { " + texture + " } }\n"); }
 
 TEST(TextureAverage, WeighsEachTextureByItsShareOfTheWeights) {
     // 3 parts red, 1 part blue: (0.75, 0, 0.25).

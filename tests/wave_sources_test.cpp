@@ -1,10 +1,11 @@
 // The sources of ripples and waves (texture/wave_sources.h) and global_settings { number_of_waves }.
 
-#include "lexer/source.h"
 #include "parser/parser.h"
 #include "texture/pattern_value.h"
 #include "texture/wave_sources.h"
 #include "texture/waveforms.h"
+
+#include "tests/scene_text.h"
 
 #include <gtest/gtest.h>
 
@@ -15,11 +16,7 @@
 namespace povtrace {
 namespace {
 
-ParseResult parse(const std::string& text) {
-    SourceManager sources;
-    const FileId file = sources.add("wave_sources_test.pov", "#version 3.7; " + text);
-    return parseScene(sources, file, ParseOptions{});
-}
+ParseResult parse(const std::string& text) { return parseSceneText(text); }
 
 TEST(WaveSources, SourceIDoesNotDependOnHowManyThereAre) {
     const WaveSources three = makeWaveSources(3);
