@@ -54,15 +54,19 @@ class SampleGrid {
 public:
     explicit SampleGrid(const Block& block)
         : left_(block.left - 1), top_(block.top - 1), width_(block.right - block.left + 2),
-          samples_(std::size_t(width_) * (block.bottom - block.top + 2)), done_(samples_.size(), 0) {}
+          samples_(std::size_t(width_) * (block.bottom - block.top + 2)), encoded_(samples_.size()),
+          done_(samples_.size(), 0) {}
 
     Sample& at(int x, int y) { return samples_[index(x, y)]; }
+    // The sample as anti-aliasing compares it (encodeForComparison), kept beside it so that each is
+    // encoded once rather than at every comparison: the gamma's pow() was 9% of a plain scene's time.
+    Sample& encoded(int x, int y) { return encoded_[index(x, y)]; }
     char& done(int x, int y) { return done_[index(x, y)]; }
 
 private:
     std::size_t index(int x, int y) const { return std::size_t(y - top_) * width_ + (x - left_); }
     int left_, top_, width_;
-    std::vector<Sample> samples_;
+    std::vector<Sample> samples_, encoded_;
     std::vector<char> done_;
 };
 
@@ -183,35 +187,32 @@ private:
 
     void renderNonRecursive(const Block& block, std::vector<Sample>& out) const {
         SampleGrid grid(block);
+        const auto traceInto = [&](int x, int y) {
+            grid.at(x, y) = trace(x, y);
+            grid.encoded(x, y) = encodeForComparison(grid.at(x, y));
+        };
+        const auto supersampleInto = [&](int x, int y) {
+            supersample(x, y, grid.at(x, y));
+            grid.encoded(x, y) = encodeForComparison(grid.at(x, y));
+            grid.done(x, y) = 1;
+        };
         // The row above and the column to the left are traced for comparison only; they count as
         // supersampled already, because this block may not change them.
         for (int x = block.left; x < block.right; ++x) {
-            grid.at(x, block.top - 1) = trace(x, block.top - 1);
+            traceInto(x, block.top - 1);
             grid.done(x, block.top - 1) = 1;
         }
         for (int y = block.top; y < block.bottom; ++y) {
-            grid.at(block.left - 1, y) = trace(block.left - 1, y);
+            traceInto(block.left - 1, y);
             grid.done(block.left - 1, y) = 1;
             for (int x = block.left; x < block.right; ++x) {
-                Sample& here = grid.at(x, y);
-                Sample& left = grid.at(x - 1, y);
-                Sample& above = grid.at(x, y - 1);
-                here = trace(x, y);
-                const Sample encoded = encodeForComparison(here);
-                const bool leftDiffers = differ(encodeForComparison(left), encoded);
-                const bool aboveDiffers = differ(encodeForComparison(above), encoded);
-                if (leftDiffers && !grid.done(x - 1, y)) {
-                    supersample(x - 1, y, left);
-                    grid.done(x - 1, y) = 1;
-                }
-                if (aboveDiffers && !grid.done(x, y - 1)) {
-                    supersample(x, y - 1, above);
-                    grid.done(x, y - 1) = 1;
-                }
-                if (leftDiffers || aboveDiffers) {
-                    supersample(x, y, here);
-                    grid.done(x, y) = 1;
-                }
+                traceInto(x, y);
+                const Sample& encoded = grid.encoded(x, y);
+                const bool leftDiffers = differ(grid.encoded(x - 1, y), encoded);
+                const bool aboveDiffers = differ(grid.encoded(x, y - 1), encoded);
+                if (leftDiffers && !grid.done(x - 1, y)) supersampleInto(x - 1, y);
+                if (aboveDiffers && !grid.done(x, y - 1)) supersampleInto(x, y - 1);
+                if (leftDiffers || aboveDiffers) supersampleInto(x, y);
             }
         }
         for (int y = block.top; y < block.bottom; ++y)

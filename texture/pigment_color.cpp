@@ -154,7 +154,8 @@ std::optional<Color> findPigmentColor(const Pigment& pigment, const glm::dvec3& 
 
 Color pigmentColor(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings,
                    const SurfacePoint* surface) {
-    if (!unevaluatedPart(pigment).empty()) return Color{};
+    // A plain colour is always evaluated; the check costs more than the lookup itself.
+    if (pigment.pattern.kind != PatternKind::Plain && !unevaluatedPart(pigment).empty()) return Color{};
     return colorAt(pigment, point, settings, surface);
 }
 
