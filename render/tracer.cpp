@@ -156,20 +156,20 @@ void Tracer::describeIndex(std::size_t& objects, std::size_t& unbounded, KdTree:
 namespace {
 
 // Whether the ray passes through the box within (0, maxDistance): slabs, as for a box shape, with
-// the ray's reciprocal direction worked out once for all the boxes it is tested against.
+// the ray's reciprocal direction worked out once for all the boxes it is tested against. Along an axis
+// the ray does not move in, the reciprocal is infinite: a slab the origin lies outside gives both
+// distances the same infinity and empties the interval, one it lies inside gives (-inf, inf), and on
+// the slab's face the NaN distance leaves the interval as it was (min and max keep their first
+// argument), so no axis needs a case of its own. The far end starts finite so that an infinite near
+// end (a slab missed while running parallel to it) still empties the interval.
 bool slabsHit(const BoundingBox& box, const Ray& ray, const glm::dvec3& inverseDirection, double maxDistance) {
     if (box.maximum.x >= kUnboundedExtent || box.minimum.x <= -kUnboundedExtent) return true;
-    double tNear = 0, tFar = maxDistance;
+    double tNear = 0, tFar = std::min(maxDistance, std::numeric_limits<double>::max());
     for (int axis = 0; axis < 3; ++axis) {
-        const double o = ray.origin[axis];
-        if (ray.direction[axis] == 0) {
-            if (o < box.minimum[axis] || o > box.maximum[axis]) return false;
-            continue;
-        }
-        double t1 = (box.minimum[axis] - o) * inverseDirection[axis], t2 = (box.maximum[axis] - o) * inverseDirection[axis];
-        if (t1 > t2) std::swap(t1, t2);
-        tNear = std::max(tNear, t1);
-        tFar = std::min(tFar, t2);
+        const double o = ray.origin[axis], inverse = inverseDirection[axis];
+        const double t1 = (box.minimum[axis] - o) * inverse, t2 = (box.maximum[axis] - o) * inverse;
+        tNear = std::max(tNear, std::min(t1, t2));
+        tFar = std::min(tFar, std::max(t2, t1));
         if (tNear > tFar) return false;
     }
     return true;
