@@ -15,13 +15,6 @@ namespace povtrace {
 
 namespace {
 
-// The surface-area heuristic's costs: stepping through a node, and testing one item. A test is
-// dearer than a step, but the heuristic, which supposes every ray crosses the whole node, overrates
-// what splitting saves a walk that stops at the first hit: measured on the bench's scenes, a step
-// costed at twice a test gives trees a sixth the size of those at half (a mesh of 10^6 triangles:
-// 2.3 million nodes instead of 14, built in 3 s instead of 8), and trace times no slower.
-constexpr double kTraversalCost = 2.0;
-constexpr double kIntersectionCost = 1.0;
 // A split that leaves one side empty cuts off empty space; it is favoured by this factor.
 constexpr double kEmptyBonus = 0.8;
 
@@ -92,8 +85,8 @@ struct Split {
 
 // The heuristic's cost of splitting `voxel` at `position` on `axis` with the given item counts,
 // the flat items put on the cheaper side.
-inline void consider(const FloatBox& voxel, double voxelArea, int axis, float position, std::size_t left,
-                     std::size_t planar, std::size_t right, Split& best) {
+inline void consider(const KdTree::Costs& costs, const FloatBox& voxel, double voxelArea, int axis, float position,
+                     std::size_t left, std::size_t planar, std::size_t right, Split& best) {
     // A plane on the voxel's face separates nothing.
     if (position <= voxel.minimum[axis] || position >= voxel.maximum[axis]) return;
     // Each child's area: the face across the axis twice, and the rim round it times its length.
@@ -104,7 +97,7 @@ inline void consider(const FloatBox& voxel, double voxelArea, int axis, float po
     const double pLeft = 2.0 * (face + rim * below) / voxelArea, pRight = 2.0 * (face + rim * above) / voxelArea;
     auto cost = [&](std::size_t nLeft, std::size_t nRight) {
         const double bonus = nLeft == 0 || nRight == 0 ? kEmptyBonus : 1.0;
-        return bonus * (kTraversalCost + kIntersectionCost * (pLeft * double(nLeft) + pRight * double(nRight)));
+        return bonus * (costs.traversal + costs.intersection * (pLeft * double(nLeft) + pRight * double(nRight)));
     };
     const double toLeft = cost(left + planar, right), toRight = cost(left, right + planar);
     const double c = std::min(toLeft, toRight);
@@ -146,6 +139,7 @@ struct KdTree::Builder {
     static constexpr std::size_t kParallelItems = 4096;
 
     std::vector<FloatBox> boxes;
+    KdTree::Costs costs;
     int maxDepth = 0;
     // Scratch space, one entry per item, for each thread: which side of the split an item lies on.
     // A thread uses it only between choosing a split and partitioning, never while it waits.
@@ -165,7 +159,7 @@ struct KdTree::Builder {
                 for (; i < list.size() && list[i].position == position && list[i].type() == EventType::Planar; ++i) ++planar;
                 for (; i < list.size() && list[i].position == position && list[i].type() == EventType::Start; ++i) ++starts;
                 right -= planar + ends;
-                consider(voxel, voxelArea, k, position, left, planar, right, best);
+                consider(costs, voxel, voxelArea, k, position, left, planar, right, best);
                 left += starts + planar;
             }
         }
@@ -197,7 +191,7 @@ struct KdTree::Builder {
     void buildBinned(std::vector<std::uint32_t> items, const FloatBox& voxel, int depth, Subtree& out) {
         const std::size_t count = items.size();
         const Split split = count > kBinnedItems && depth < maxDepth ? binnedSplit(items, voxel) : Split{};
-        if (split.axis < 0 || split.cost >= kIntersectionCost * double(count))
+        if (split.axis < 0 || split.cost >= costs.intersection * double(count))
             return build(eventsOf(items, voxel), count, voxel, depth, out);
         out.shape.depth = std::max(out.shape.depth, depth);
 
@@ -277,7 +271,7 @@ struct KdTree::Builder {
                 below += starts[std::size_t(i - 1)];
                 above -= ends[std::size_t(i - 1)];
                 const auto position = float(lowest + extent * i / kBins);
-                consider(voxel, voxelArea, k, position, below, 0, above, best);
+                consider(costs, voxel, voxelArea, k, position, below, 0, above, best);
             }
         }
         return best;
@@ -298,7 +292,7 @@ struct KdTree::Builder {
     void build(Events events, std::size_t count, const FloatBox& voxel, int depth, Subtree& out) {
         out.shape.depth = std::max(out.shape.depth, depth);
         const Split split = count <= 1 || depth >= maxDepth ? Split{} : bestSplit(events, count, voxel);
-        if (split.axis < 0 || split.cost >= kIntersectionCost * double(count)) return makeLeaf(events, out);
+        if (split.axis < 0 || split.cost >= costs.intersection * double(count)) return makeLeaf(events, out);
 
         const auto [lowerVoxel, upperVoxel] = halves(voxel, split);
         Events lower, upper;
@@ -374,10 +368,11 @@ struct KdTree::Builder {
     }
 };
 
-KdTree::KdTree(const std::vector<BoundingBox>& boxes) {
+KdTree::KdTree(const std::vector<BoundingBox>& boxes, Costs costs) {
     shape_.items = boxes.size();
     if (boxes.empty()) return;
     Builder builder;
+    builder.costs = costs;
     builder.boxes.resize(boxes.size());
     FloatBox all{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
     for (std::size_t i = 0; i < boxes.size(); ++i) {

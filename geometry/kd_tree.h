@@ -22,8 +22,22 @@ namespace povtrace {
 
 class KdTree {
 public:
+    // The surface-area heuristic's prices of stepping through a node and of testing one item.
+    struct Costs {
+        double traversal, intersection;
+    };
+    // A triangle's test is cheap, but the heuristic, which supposes every ray crosses the whole
+    // node, overrates what splitting saves a walk that stops at the first hit: measured on the
+    // bench's scenes, a step priced at twice a test gives a mesh of 10^6 triangles a sixth of the
+    // nodes of one at half (2.3 million instead of 14, built in 3 s instead of 8), trace no slower.
+    static constexpr Costs kTriangleCosts{2.0, 1.0};
+    // A scene object's test is a bounding box, a transform and the shape's own test: priced at 1.5
+    // steps, it gives 4713 one-triangle mesh2 objects (PyMOL's surface) 5% fewer instructions per
+    // picture than at the triangles' prices, 10^4 and 4*10^4 spheres 4%, 4000 small meshes 3%.
+    static constexpr Costs kObjectCosts{1.0, 1.5};
+
     // `boxes[i]` bounds item i. Every box must be finite.
-    explicit KdTree(const std::vector<BoundingBox>& boxes);
+    explicit KdTree(const std::vector<BoundingBox>& boxes, Costs costs = kTriangleCosts);
     ~KdTree();
     KdTree(const KdTree&) = delete;
     KdTree& operator=(const KdTree&) = delete;

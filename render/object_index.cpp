@@ -12,7 +12,7 @@ ObjectIndex::ObjectIndex(const std::vector<BoundingBox>& boxes) {
             bounded.push_back(boxes[i]);
         }
     }
-    if (!bounded.empty()) tree_.emplace(bounded);
+    if (!bounded.empty()) tree_.emplace(bounded, KdTree::kObjectCosts);
 }
 
 }  // namespace povtrace
