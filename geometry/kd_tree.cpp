@@ -368,36 +368,40 @@ struct KdTree::Builder {
     }
 };
 
-KdTree::KdTree(const std::vector<BoundingBox>& boxes, Costs costs) {
-    shape_.items = boxes.size();
-    if (boxes.empty()) return;
+KdTree::KdTree(const std::vector<BoundingBox>& boxes, Costs costs)
+    : KdTree(boxes.size(), [&boxes](std::size_t i) { return boxes[i]; }, costs) {}
+
+KdTree::KdTree(std::size_t count, const std::function<BoundingBox(std::size_t)>& boxOf, Costs costs) {
+    shape_.items = count;
+    if (count == 0) return;
     Builder builder;
     builder.costs = costs;
-    builder.boxes.resize(boxes.size());
+    builder.boxes.resize(count);
     FloatBox all{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
         FloatBox& box = builder.boxes[i];
+        const BoundingBox bounds = boxOf(i);
         for (int k = 0; k < 3; ++k) {
-            box.minimum[k] = roundedDown(boxes[i].minimum[k]);
-            box.maximum[k] = roundedUp(boxes[i].maximum[k]);
+            box.minimum[k] = roundedDown(bounds.minimum[k]);
+            box.maximum[k] = roundedUp(bounds.maximum[k]);
             all.minimum[k] = std::min(all.minimum[k], box.minimum[k]);
             all.maximum[k] = std::max(all.maximum[k], box.maximum[k]);
         }
     }
     // pbrt's depth limit: deep enough for any sensible scene, and a bound on the walk's stack.
-    builder.maxDepth = std::min(kMaxDepth, int(std::lround(8 + 1.3 * std::log2(double(boxes.size())))));
+    builder.maxDepth = std::min(kMaxDepth, int(std::lround(8 + 1.3 * std::log2(double(count)))));
     for (int k = 0; k < 3; ++k) {
         bounds_.minimum[k] = all.minimum[k];
         bounds_.maximum[k] = all.maximum[k];
     }
-    std::vector<std::uint32_t> everything(boxes.size());
+    std::vector<std::uint32_t> everything(count);
     std::iota(everything.begin(), everything.end(), 0u);
     Subtree tree;
     builder.buildBinned(std::move(everything), all, 0, tree);
     nodes_ = std::move(tree.nodes);
     items_ = std::move(tree.items);
     shape_ = tree.shape;
-    shape_.items = boxes.size();
+    shape_.items = count;
     shape_.nodes = nodes_.size();
 }
 

@@ -15,6 +15,7 @@
 #include "geometry/ray.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -38,6 +39,9 @@ public:
 
     // `boxes[i]` bounds item i. Every box must be finite.
     explicit KdTree(const std::vector<BoundingBox>& boxes, Costs costs = kTriangleCosts);
+    // The same over `count` items whose boxes boxOf(i) gives, once each: a mesh of 10^6 triangles
+    // need not hold a list of 48 MB of boxes while its tree is built.
+    KdTree(std::size_t count, const std::function<BoundingBox(std::size_t)>& boxOf, Costs costs = kTriangleCosts);
     ~KdTree();
     KdTree(const KdTree&) = delete;
     KdTree& operator=(const KdTree&) = delete;

@@ -376,17 +376,15 @@ std::shared_ptr<const KdTree> buildTriangleTree(const MeshData& mesh) {
     // Below this many triangles testing them all is as quick as walking a tree.
     constexpr std::size_t kFewTriangles = 16;
     if (mesh.triangles.size() < kFewTriangles) return nullptr;
-    std::vector<BoundingBox> boxes;
-    boxes.reserve(mesh.triangles.size());
-    for (const MeshTriangle& tri : mesh.triangles) {
+    return std::make_shared<const KdTree>(mesh.triangles.size(), [&mesh](std::size_t i) {
+        const MeshTriangle& tri = mesh.triangles[i];
         const glm::dvec3 &a = mesh.vertices[tri.vertices[0]], &b = mesh.vertices[tri.vertices[1]],
                          &c = mesh.vertices[tri.vertices[2]];
         const glm::dvec3 low = glm::min(a, glm::min(b, c)), high = glm::max(a, glm::max(b, c));
         // A margin for the rounding of the hit test, which may find a hit a hair outside the corners.
         const glm::dvec3 margin = 1e-9 * (glm::abs(low) + glm::abs(high)) + 1e-12;
-        boxes.push_back({low - margin, high + margin});
-    }
-    return std::make_shared<const KdTree>(boxes);
+        return BoundingBox{low - margin, high + margin};
+    });
 }
 
 bool hasSurface(const Shape& shape) {
