@@ -869,11 +869,17 @@ void checkIndex(int index, const std::vector<T>& table, SourceLocation where, co
 Shape Parser::parseMesh2() {
     const Token keyword = beginShape();
     auto data = std::make_shared<MeshData>();
-    auto readList = [&](Keyword listKeyword, auto readItem) -> bool {
+    // Reads `listKeyword { count, item, item ... }`; reserve(count) first, so that the lists of a
+    // mesh of 10^6 triangles take only the memory they fill. A count past a few million reserves no
+    // more than that: a mistyped count must not take the machine's memory before the list's end
+    // shows it wrong.
+    auto readList = [&](Keyword listKeyword, auto reserve, auto readItem) -> bool {
         if (!peek().is(listKeyword)) return false;
         const Token list = take();
         expect(TokenKind::LeftBrace, ("after '" + list.text + "'").c_str());
         const int count = parseCount("items");
+        constexpr int kMostReserved = 1 << 22;
+        reserve(std::size_t(std::clamp(count, 0, kMostReserved)));
         for (int i = 0; i < count; ++i) {
             acceptComma();
             readItem(i);
@@ -886,10 +892,12 @@ Shape Parser::parseMesh2() {
         const glm::dvec3 v = parseVector();
         return std::array<int, 3>{int(v.x), int(v.y), int(v.z)};
     };
-    if (!readList(Keyword::VertexVectors, [&](int) { data->vertices.push_back(parseVector()); }))
+    const auto reserveIn = [](auto& list) { return [&list](std::size_t count) { list.reserve(count); }; };
+    const auto reserveNothing = [](std::size_t) {};
+    if (!readList(Keyword::VertexVectors, reserveIn(data->vertices), [&](int) { data->vertices.push_back(parseVector()); }))
         unexpected(peek(), "'vertex_vectors'");
     bool warnedZeroNormal = false;
-    readList(Keyword::NormalVectors, [&](int) {
+    readList(Keyword::NormalVectors, reserveIn(data->normals), [&](int) {
         const Token at = peek();
         glm::dvec3 n = parseVector();
         if (std::abs(n.x) < kZeroNormal && std::abs(n.y) < kZeroNormal && std::abs(n.z) < kZeroNormal) {
@@ -899,14 +907,21 @@ Shape Parser::parseMesh2() {
         }
         data->normals.push_back(unitCornerNormal(n));
     });
-    readList(Keyword::UvVectors, [&](int) { data->uvs.push_back(parseUvVector()); });
-    readList(Keyword::TextureList, [&](int) {
+    readList(Keyword::UvVectors, reserveIn(data->uvs), [&](int) { data->uvs.push_back(parseUvVector()); });
+    readList(Keyword::TextureList, reserveIn(data->textures), [&](int) {
         Texture texture = *defaultTexture_;
         parseTexture(texture);
         data->textures.push_back(texture);
     });
-    std::vector<std::pair<MeshTriangle, SourceLocation>> faces;
-    const bool haveFaces = readList(Keyword::FaceIndices, [&](int) {
+    // The faces go straight into the mesh's list; where each was written is kept beside it for the
+    // index checks, which wait for normal_indices and uv_indices.
+    std::vector<MeshTriangle>& faces = data->triangles;
+    std::vector<SourceLocation> faceLocations;
+    const auto reserveFaces = [&](std::size_t count) {
+        faces.reserve(count);
+        faceLocations.reserve(count);
+    };
+    const bool haveFaces = readList(Keyword::FaceIndices, reserveFaces, [&](int) {
         const SourceLocation where = peek().location;
         MeshTriangle triangle;
         triangle.vertices = readTriple();
@@ -918,22 +933,27 @@ Shape Parser::parseMesh2() {
             triangle.textures[corner] = int(parseFloat());
             if (corner == 0 && !peekOperator().is(TokenKind::Comma)) break;
         }
-        faces.push_back({triangle, where});
+        faces.push_back(triangle);
+        faceLocations.push_back(where);
     });
     if (!haveFaces) unexpected(peek(), "'face_indices'");
     std::size_t normalFace = 0, uvFace = 0;
-    const bool haveNormals = readList(Keyword::NormalIndices, [&](int) {
+    const bool haveNormals = readList(Keyword::NormalIndices, reserveNothing, [&](int) {
         const auto triple = readTriple();
-        if (normalFace < faces.size()) faces[normalFace++].first.normals = triple;
+        if (normalFace < faces.size()) faces[normalFace++].normals = triple;
     });
-    const bool haveUvs = readList(Keyword::UvIndices, [&](int) {
+    const bool haveUvs = readList(Keyword::UvIndices, reserveNothing, [&](int) {
         const auto triple = readTriple();
-        if (uvFace < faces.size()) faces[uvFace++].first.uvs = triple;
+        if (uvFace < faces.size()) faces[uvFace++].uvs = triple;
     });
     Mesh mesh;
     mesh.fromMesh2 = true;
     if (accept(Keyword::InsideVector)) mesh.insideVector = parseVector();
-    for (auto& [triangle, where] : faces) {
+    // Checked in order, and the degenerate ones dropped, in place.
+    std::size_t kept = 0;
+    for (std::size_t face = 0; face < faces.size(); ++face) {
+        MeshTriangle triangle = faces[face];
+        const SourceLocation& where = faceLocations[face];
         // Without normal_indices (uv_indices), the face indices index the normals (uvs) too.
         if (!haveNormals && !data->normals.empty()) triangle.normals = triangle.vertices;
         if (!haveUvs && !data->uvs.empty()) triangle.uvs = triangle.vertices;
@@ -947,8 +967,10 @@ Shape Parser::parseMesh2() {
         }
         const auto& v = triangle.vertices;
         if (degenerateTriangle(data->vertices[v[0]], data->vertices[v[1]], data->vertices[v[2]])) continue;
-        data->triangles.push_back(triangle);
+        faces[kept++] = triangle;
     }
+    faces.resize(kept);
+    faceLocations = {};
     if (data->triangles.empty()) throw SceneError(keyword.location, "No triangles in triangle mesh.");
     data->triangleTree = buildTriangleTree(*data);
     mesh.data = std::move(data);
