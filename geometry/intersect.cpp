@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <limits>
 
 namespace povtrace {
 
@@ -33,16 +34,26 @@ void hitsOf(const SceneObject& object, const Ray& ray, double lo, double hi, boo
 // Whether the object's inside changes only where a ray crosses one of the surfaces hitsOf finds: a
 // closed solid, or CSG of them, neither clipped nor bounded. (An open cylinder, a disc or a clip
 // lets a ray pass from outside to inside with no hit.)
+struct ClosedSolid {
+    bool operator()(const Csg& csg) const;
+    bool operator()(const Cylinder& cylinder) const { return !cylinder.open; }
+    bool operator()(const Cone& cone) const { return !cone.open; }
+    bool operator()(const Sphere&) const { return true; }
+    bool operator()(const Box&) const { return true; }
+    bool operator()(const Plane&) const { return true; }
+    bool operator()(const Torus&) const { return true; }
+    bool operator()(const Quadric&) const { return true; }
+    template <typename Other>
+    bool operator()(const Other&) const { return false; }
+};
+
 bool insideChangesOnlyAtHits(const SceneObject& object) {
     if (!object.clippedBy.empty() || !object.boundedBy.empty()) return false;
-    const Shape& shape = object.shape;
-    if (const auto* csg = std::get_if<Csg>(&shape))
-        return std::all_of(csg->children.begin(), csg->children.end(), insideChangesOnlyAtHits);
-    if (const auto* cylinder = std::get_if<Cylinder>(&shape)) return !cylinder->open;
-    if (const auto* cone = std::get_if<Cone>(&shape)) return !cone->open;
-    return std::holds_alternative<Sphere>(shape) || std::holds_alternative<Box>(shape) ||
-           std::holds_alternative<Plane>(shape) || std::holds_alternative<Torus>(shape) ||
-           std::holds_alternative<Quadric>(shape);
+    return std::visit(ClosedSolid{}, object.shape);
+}
+
+bool ClosedSolid::operator()(const Csg& csg) const {
+    return std::all_of(csg.children.begin(), csg.children.end(), insideChangesOnlyAtHits);
 }
 
 // The hits in the object's own space, normals there too. `inverted`: the object lies inside an odd or
@@ -146,6 +157,182 @@ void hitsOf(const SceneObject& object, const Ray& ray, double minDistance, doubl
     hits.resize(kept);
 }
 
+// ---- The nearest hit alone
+//
+// The nearest hit of a CSG is the first of the nearest in the list hitsOf would make, and that list
+// is each child's list in turn, weeded level by level. So the nearest is also found child by child:
+// a primitive's hits are taken nearest first and each is put to every level above it (the CSG keeping
+// the child's surface there, the clipping objects), and the first that all keep wins; the hits
+// beyond it, and every child's hits beyond the nearest kept so far, are never tested for insideness.
+// Of hits at the same distance the one earlier in hitsOf's list wins, as min_element would take it.
+
+// One level above the primitive being searched, tested in that level's own space: a CSG keeping its
+// child `child`'s surface (not for a union, which keeps all), or an object's clipping objects.
+struct Level {
+    const Level* above;
+    int depth;  // 0 at the top, one more for each level below
+    const Ray* ray;
+    const Csg* csg;  // null: a clipping level
+    CsgKind kind;
+    std::size_t child;
+    const SceneObject* clipped;
+};
+
+constexpr int kAccepted = -1;
+constexpr int kNoneRejected = std::numeric_limits<int>::max();
+
+// The depth of the level that drops the hit at distance t, or kAccepted where every level keeps it.
+int rejectingDepth(const Level* level, double t) {
+    for (; level; level = level->above) {
+        const glm::dvec3 p = level->ray->at(t);
+        const bool kept = level->csg ? csgKeeps(*level->csg, level->kind, level->child, p)
+                                     : std::all_of(level->clipped->clippedBy.begin(), level->clipped->clippedBy.end(),
+                                                   [&](const SceneObject& clip) { return inside(clip, p); });
+        if (!kept) return level->depth;
+    }
+    return kAccepted;
+}
+
+int depthOf(const Level* level) { return level ? level->depth : -1; }
+
+// What a search of one object found; the hit itself is written to the caller's SurfaceHit.
+struct Search {
+    bool found = false;  // a hit nearer than the bound that every level keeps; normal in the object's parent space
+    bool empty = false;  // the object's list (hitsOf's) is empty for sure
+    // The least depth of the levels that dropped the hits tested (kAccepted once one is found). Where
+    // it is no deeper than the levels above the object, one of the object's hits got past the object's
+    // own levels, and its list is not empty.
+    int rejectedAt = kNoneRejected;
+};
+
+Search nearestOf(const SceneObject& object, const Ray& ray, double lo, double hi, double below, bool inverted,
+                 const Level* above, SurfaceHit& hit);
+
+// Whether the object's list, as hitsOf makes it in (lo, hi), is empty, from the search of its hits
+// nearer than `below` that every level keeps; listed again only where the search cannot tell.
+bool listEmpty(const Search& search, const SceneObject& object, const Ray& ray, double lo, double hi, double below,
+               bool inverted) {
+    if (search.empty) return true;
+    // Every hit was tested and none got past the object's own levels.
+    if (below >= hi) return true;
+    ScratchHits<SurfaceHit> listed;
+    hitsOf(object, ray, lo, hi, inverted, *listed);
+    return listed->empty();
+}
+
+// The nearest of the primitive's hits nearer than `below` that every level keeps.
+Search nearestOfPrimitive(const SceneObject& object, const Ray& local, double lo, double hi, double below,
+                          const Level* levels, SurfaceHit& out) {
+    ScratchHits<LocalHit> scratch;
+    std::vector<LocalHit>& found = *scratch;
+    shapeHits(object.shape, local, lo, hi, found);
+    Search result;
+    if (found.empty()) {
+        result.empty = true;
+        return result;
+    }
+    // Nearest first, ties in list order. Most primitives give two hits or fewer.
+    std::size_t order[8];
+    std::vector<std::size_t> many;
+    std::size_t* sorted = order;
+    if (found.size() > 8) {
+        many.resize(found.size());
+        sorted = many.data();
+    }
+    std::size_t count = 0;
+    for (std::size_t j = 0; j < found.size(); ++j) {
+        if (!(found[j].distance < below)) continue;
+        std::size_t k = count++;
+        for (; k > 0 && found[sorted[k - 1]].distance > found[j].distance; --k) sorted[k] = sorted[k - 1];
+        sorted[k] = j;
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+        const LocalHit& hit = found[sorted[k]];
+        const int depth = rejectingDepth(levels, hit.distance);
+        if (depth != kAccepted) {
+            result.rejectedAt = std::min(result.rejectedAt, depth);
+            continue;
+        }
+        result.found = true;
+        result.rejectedAt = kAccepted;
+        out = {hit.distance, hit.normal, &object, hit.element, local.at(hit.distance), hit.parameters};
+        return result;
+    }
+    return result;
+}
+
+// The CSG's nearest kept hit, child by child, as localHits lists them.
+Search nearestOfCsg(const Csg& csg, const Ray& local, double lo, double hi, double below, bool inverted,
+                    const Level* above, SurfaceHit& out) {
+    const CsgKind kind = csg.kind == CsgKind::Union && inverted ? CsgKind::Merge : csg.kind;
+    // localHits' shortcut below drops what the children before found, and an intersection may take
+    // it after a child has found a hit: the caller's hit is put back then. (A difference takes it at
+    // its first child only, before anything is found.)
+    std::optional<SurfaceHit> before;
+    if (kind == CsgKind::Intersection) before = out;
+    Search best;
+    bool allEmpty = true;
+    for (std::size_t i = 0; i < csg.children.size(); ++i) {
+        const SceneObject& child = csg.children[i];
+        const bool subtracted = csg.kind == CsgKind::Difference && i > 0;
+        const Level level{above, depthOf(above) + 1, &local, &csg, kind, i, nullptr};
+        const Level* levels = kind == CsgKind::Union ? above : &level;
+        const double bound = best.found ? out.distance : below;
+        // Most children are primitives that nothing moves, clips or bounds: straight to their hits.
+        Search found;
+        if (child.transform.isIdentity() && child.clippedBy.empty() && child.boundedBy.empty() &&
+            !std::holds_alternative<Csg>(child.shape)) {
+            found = nearestOfPrimitive(child, local, lo, hi, bound, levels, out);
+            if (found.found) out.normal = worldNormal(child, out.normal);
+        } else {
+            found = nearestOf(child, local, lo, hi, bound, inverted || subtracted, levels, out);
+        }
+        // localHits' shortcut: a child that every kept surface lies within, which the ray starts
+        // outside and never crosses, leaves the CSG nothing.
+        const bool within = kind == CsgKind::Intersection || (kind == CsgKind::Difference && i == 0);
+        if (within && !found.found && found.rejectedAt > depthOf(levels) && !inside(child, local.at(lo)) &&
+            insideChangesOnlyAtHits(child) && listEmpty(found, child, local, lo, hi, bound, inverted || subtracted)) {
+            if (before) out = *before;
+            Search none;
+            none.empty = true;
+            return none;
+        }
+        allEmpty = allEmpty && found.empty;
+        best.rejectedAt = std::min(best.rejectedAt, found.rejectedAt);
+        if (!found.found) continue;
+        if (subtracted) out.normal = -out.normal;
+        best.found = true;
+    }
+    best.empty = !best.found && allEmpty;
+    return best;
+}
+
+// hitsOf's nearest kept hit nearer than `below`, its normal carried up as hitsOf carries it. `out`
+// is written only where one is found.
+Search nearestOf(const SceneObject& object, const Ray& ray, double lo, double hi, double below, bool inverted,
+                 const Level* above, SurfaceHit& out) {
+    Ray moved;
+    const Ray* local = &ray;
+    if (!object.transform.isIdentity()) {
+        moved = inObjectSpace(object, ray);
+        local = &moved;
+    }
+    if (!object.boundedBy.empty() && !passesBounds(object, *local)) {
+        Search none;
+        none.empty = true;
+        return none;
+    }
+    const Level clipping{above, depthOf(above) + 1, local, nullptr, CsgKind::Union, 0, &object};
+    const Level* levels = object.clippedBy.empty() ? above : &clipping;
+    const auto* csg = std::get_if<Csg>(&object.shape);
+    Search found = csg ? nearestOfCsg(*csg, *local, lo, hi, below, inverted || object.inverse, levels, out)
+                       : nearestOfPrimitive(object, *local, lo, hi, below, levels, out);
+    // Clipping may leave the list empty where the shape's was not.
+    if (!object.clippedBy.empty()) found.empty = false;
+    if (found.found) out.normal = worldNormal(object, out.normal);
+    return found;
+}
+
 }  // namespace
 
 void allHits(const SceneObject& object, const Ray& ray, double minDistance, double maxDistance,
@@ -162,12 +349,9 @@ std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, 
         return SurfaceHit{hit.distance, worldNormal(object, hit.normal), &object, hit.element, local.at(hit.distance),
                           hit.parameters};
     }
-    ScratchHits<SurfaceHit> scratch;
-    std::vector<SurfaceHit>& hits = *scratch;
-    allHits(object, ray, minDistance, maxDistance, hits);
-    if (hits.empty()) return std::nullopt;
-    return *std::min_element(hits.begin(), hits.end(),
-                             [](const SurfaceHit& a, const SurfaceHit& b) { return a.distance < b.distance; });
+    SurfaceHit hit;
+    if (!nearestOf(object, ray, minDistance, maxDistance, maxDistance, false, nullptr, hit).found) return std::nullopt;
+    return hit;
 }
 
 bool inside(const SceneObject& object, const glm::dvec3& point) {
