@@ -307,6 +307,24 @@ Search nearestOfCsg(const Csg& csg, const Ray& local, double lo, double hi, doub
     return best;
 }
 
+// The search of the object's shape in its own space, `levels` above it.
+Search nearestOfShape(const SceneObject& object, const Ray& local, double lo, double hi, double below, bool inverted,
+                      const Level* levels, SurfaceHit& out) {
+    if (const auto* csg = std::get_if<Csg>(&object.shape))
+        return nearestOfCsg(*csg, local, lo, hi, below, inverted || object.inverse, levels, out);
+    return nearestOfPrimitive(object, local, lo, hi, below, levels, out);
+}
+
+// The same for a clipped object, its clipping objects one level more.
+Search nearestOfClipped(const SceneObject& object, const Ray& local, double lo, double hi, double below, bool inverted,
+                        const Level* above, SurfaceHit& out) {
+    const Level clipping{above, depthOf(above) + 1, &local, nullptr, CsgKind::Union, 0, &object};
+    Search found = nearestOfShape(object, local, lo, hi, below, inverted, &clipping, out);
+    // Clipping may leave the list empty where the shape's was not.
+    found.empty = false;
+    return found;
+}
+
 // hitsOf's nearest kept hit nearer than `below`, its normal carried up as hitsOf carries it. `out`
 // is written only where one is found.
 Search nearestOf(const SceneObject& object, const Ray& ray, double lo, double hi, double below, bool inverted,
@@ -322,13 +340,8 @@ Search nearestOf(const SceneObject& object, const Ray& ray, double lo, double hi
         none.empty = true;
         return none;
     }
-    const Level clipping{above, depthOf(above) + 1, local, nullptr, CsgKind::Union, 0, &object};
-    const Level* levels = object.clippedBy.empty() ? above : &clipping;
-    const auto* csg = std::get_if<Csg>(&object.shape);
-    Search found = csg ? nearestOfCsg(*csg, *local, lo, hi, below, inverted || object.inverse, levels, out)
-                       : nearestOfPrimitive(object, *local, lo, hi, below, levels, out);
-    // Clipping may leave the list empty where the shape's was not.
-    if (!object.clippedBy.empty()) found.empty = false;
+    Search found = object.clippedBy.empty() ? nearestOfShape(object, *local, lo, hi, below, inverted, above, out)
+                                            : nearestOfClipped(object, *local, lo, hi, below, inverted, above, out);
     if (found.found) out.normal = worldNormal(object, out.normal);
     return found;
 }
