@@ -195,6 +195,14 @@ int rejectingDepth(const Level* level, double t) {
 
 int depthOf(const Level* level) { return level ? level->depth : -1; }
 
+// One search: the distances it looks between (as hitsOf's lo and hi: the primitives' hits are found
+// in the same span, whatever the bound, so that they come out the same) and a list for the hits of
+// one primitive at a time, which nothing below the primitive uses.
+struct Query {
+    double lo, hi;
+    std::vector<LocalHit>& scratch;
+};
+
 // What a search of one object found; the hit itself is written to the caller's SurfaceHit.
 struct Search {
     bool found = false;  // a hit nearer than the bound that every level keeps; normal in the object's parent space
@@ -205,27 +213,27 @@ struct Search {
     int rejectedAt = kNoneRejected;
 };
 
-Search nearestOf(const SceneObject& object, const Ray& ray, double lo, double hi, double below, bool inverted,
+Search nearestOf(const SceneObject& object, const Ray& ray, const Query& query, double below, bool inverted,
                  const Level* above, SurfaceHit& hit);
 
-// Whether the object's list, as hitsOf makes it in (lo, hi), is empty, from the search of its hits
+// Whether the object's list, as hitsOf makes it in (query.lo, query.hi), is empty, from the search of its hits
 // nearer than `below` that every level keeps; listed again only where the search cannot tell.
-bool listEmpty(const Search& search, const SceneObject& object, const Ray& ray, double lo, double hi, double below,
+bool listEmpty(const Search& search, const SceneObject& object, const Ray& ray, const Query& query, double below,
                bool inverted) {
     if (search.empty) return true;
     // Every hit was tested and none got past the object's own levels.
-    if (below >= hi) return true;
+    if (below >= query.hi) return true;
     ScratchHits<SurfaceHit> listed;
-    hitsOf(object, ray, lo, hi, inverted, *listed);
+    hitsOf(object, ray, query.lo, query.hi, inverted, *listed);
     return listed->empty();
 }
 
 // The nearest of the primitive's hits nearer than `below` that every level keeps.
-Search nearestOfPrimitive(const SceneObject& object, const Ray& local, double lo, double hi, double below,
+Search nearestOfPrimitive(const SceneObject& object, const Ray& local, const Query& query, double below,
                           const Level* levels, SurfaceHit& out) {
-    ScratchHits<LocalHit> scratch;
-    std::vector<LocalHit>& found = *scratch;
-    shapeHits(object.shape, local, lo, hi, found);
+    std::vector<LocalHit>& found = query.scratch;
+    found.clear();
+    shapeHits(object.shape, local, query.lo, query.hi, found);
     Search result;
     if (found.empty()) {
         result.empty = true;
@@ -262,7 +270,7 @@ Search nearestOfPrimitive(const SceneObject& object, const Ray& local, double lo
 }
 
 // The CSG's nearest kept hit, child by child, as localHits lists them.
-Search nearestOfCsg(const Csg& csg, const Ray& local, double lo, double hi, double below, bool inverted,
+Search nearestOfCsg(const Csg& csg, const Ray& local, const Query& query, double below, bool inverted,
                     const Level* above, SurfaceHit& out) {
     const CsgKind kind = csg.kind == CsgKind::Union && inverted ? CsgKind::Merge : csg.kind;
     // localHits' shortcut below drops what the children before found, and an intersection may take
@@ -278,20 +286,21 @@ Search nearestOfCsg(const Csg& csg, const Ray& local, double lo, double hi, doub
         const Level level{above, depthOf(above) + 1, &local, &csg, kind, i, nullptr};
         const Level* levels = kind == CsgKind::Union ? above : &level;
         const double bound = best.found ? out.distance : below;
-        // Most children are primitives that nothing moves, clips or bounds: straight to their hits.
+        // Most children are primitives that nothing clips or bounds: straight to their hits.
         Search found;
-        if (child.transform.isIdentity() && child.clippedBy.empty() && child.boundedBy.empty() &&
-            !std::holds_alternative<Csg>(child.shape)) {
-            found = nearestOfPrimitive(child, local, lo, hi, bound, levels, out);
+        if (child.clippedBy.empty() && child.boundedBy.empty() && !std::holds_alternative<Csg>(child.shape)) {
+            found = child.transform.isIdentity()
+                        ? nearestOfPrimitive(child, local, query, bound, levels, out)
+                        : nearestOfPrimitive(child, inObjectSpace(child, local), query, bound, levels, out);
             if (found.found) out.normal = worldNormal(child, out.normal);
         } else {
-            found = nearestOf(child, local, lo, hi, bound, inverted || subtracted, levels, out);
+            found = nearestOf(child, local, query, bound, inverted || subtracted, levels, out);
         }
         // localHits' shortcut: a child that every kept surface lies within, which the ray starts
         // outside and never crosses, leaves the CSG nothing.
         const bool within = kind == CsgKind::Intersection || (kind == CsgKind::Difference && i == 0);
-        if (within && !found.found && found.rejectedAt > depthOf(levels) && !inside(child, local.at(lo)) &&
-            insideChangesOnlyAtHits(child) && listEmpty(found, child, local, lo, hi, bound, inverted || subtracted)) {
+        if (within && !found.found && found.rejectedAt > depthOf(levels) && !inside(child, local.at(query.lo)) &&
+            insideChangesOnlyAtHits(child) && listEmpty(found, child, local, query, bound, inverted || subtracted)) {
             if (before) out = *before;
             Search none;
             none.empty = true;
@@ -308,18 +317,18 @@ Search nearestOfCsg(const Csg& csg, const Ray& local, double lo, double hi, doub
 }
 
 // The search of the object's shape in its own space, `levels` above it.
-Search nearestOfShape(const SceneObject& object, const Ray& local, double lo, double hi, double below, bool inverted,
+Search nearestOfShape(const SceneObject& object, const Ray& local, const Query& query, double below, bool inverted,
                       const Level* levels, SurfaceHit& out) {
     if (const auto* csg = std::get_if<Csg>(&object.shape))
-        return nearestOfCsg(*csg, local, lo, hi, below, inverted || object.inverse, levels, out);
-    return nearestOfPrimitive(object, local, lo, hi, below, levels, out);
+        return nearestOfCsg(*csg, local, query, below, inverted || object.inverse, levels, out);
+    return nearestOfPrimitive(object, local, query, below, levels, out);
 }
 
 // The same for a clipped object, its clipping objects one level more.
-Search nearestOfClipped(const SceneObject& object, const Ray& local, double lo, double hi, double below, bool inverted,
+Search nearestOfClipped(const SceneObject& object, const Ray& local, const Query& query, double below, bool inverted,
                         const Level* above, SurfaceHit& out) {
     const Level clipping{above, depthOf(above) + 1, &local, nullptr, CsgKind::Union, 0, &object};
-    Search found = nearestOfShape(object, local, lo, hi, below, inverted, &clipping, out);
+    Search found = nearestOfShape(object, local, query, below, inverted, &clipping, out);
     // Clipping may leave the list empty where the shape's was not.
     found.empty = false;
     return found;
@@ -327,7 +336,7 @@ Search nearestOfClipped(const SceneObject& object, const Ray& local, double lo, 
 
 // hitsOf's nearest kept hit nearer than `below`, its normal carried up as hitsOf carries it. `out`
 // is written only where one is found.
-Search nearestOf(const SceneObject& object, const Ray& ray, double lo, double hi, double below, bool inverted,
+Search nearestOf(const SceneObject& object, const Ray& ray, const Query& query, double below, bool inverted,
                  const Level* above, SurfaceHit& out) {
     Ray moved;
     const Ray* local = &ray;
@@ -340,8 +349,8 @@ Search nearestOf(const SceneObject& object, const Ray& ray, double lo, double hi
         none.empty = true;
         return none;
     }
-    Search found = object.clippedBy.empty() ? nearestOfShape(object, *local, lo, hi, below, inverted, above, out)
-                                            : nearestOfClipped(object, *local, lo, hi, below, inverted, above, out);
+    Search found = object.clippedBy.empty() ? nearestOfShape(object, *local, query, below, inverted, above, out)
+                                            : nearestOfClipped(object, *local, query, below, inverted, above, out);
     if (found.found) out.normal = worldNormal(object, out.normal);
     return found;
 }
@@ -362,8 +371,10 @@ std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, 
         return SurfaceHit{hit.distance, worldNormal(object, hit.normal), &object, hit.element, local.at(hit.distance),
                           hit.parameters};
     }
+    ScratchHits<LocalHit> scratch;
+    const Query query{minDistance, maxDistance, *scratch};
     SurfaceHit hit;
-    if (!nearestOf(object, ray, minDistance, maxDistance, maxDistance, false, nullptr, hit).found) return std::nullopt;
+    if (!nearestOf(object, ray, query, maxDistance, false, nullptr, hit).found) return std::nullopt;
     return hit;
 }
 
