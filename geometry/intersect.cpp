@@ -280,11 +280,12 @@ Search nearestOfCsg(const Csg& csg, const Ray& local, const Query& query, double
     if (kind == CsgKind::Intersection) before = out;
     Search best;
     bool allEmpty = true;
+    Level level{above, depthOf(above) + 1, &local, &csg, kind, 0, nullptr};
+    const Level* levels = kind == CsgKind::Union ? above : &level;
     for (std::size_t i = 0; i < csg.children.size(); ++i) {
         const SceneObject& child = csg.children[i];
         const bool subtracted = csg.kind == CsgKind::Difference && i > 0;
-        const Level level{above, depthOf(above) + 1, &local, &csg, kind, i, nullptr};
-        const Level* levels = kind == CsgKind::Union ? above : &level;
+        level.child = i;
         const double bound = best.found ? out.distance : below;
         // Most children are primitives that nothing clips or bounds: straight to their hits.
         Search found;
@@ -378,7 +379,9 @@ std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, 
     return hit;
 }
 
-bool inside(const SceneObject& object, const glm::dvec3& point) {
+namespace {
+
+bool insideCsgOrClipped(const SceneObject& object, const glm::dvec3& point) {
     const glm::dvec3 p = object.transform.isIdentity() ? point : object.transform.inversePoint(point);
     bool in = false;
     if (const auto* csg = std::get_if<Csg>(&object.shape)) {
@@ -397,6 +400,17 @@ bool inside(const SceneObject& object, const glm::dvec3& point) {
     }
     for (const SceneObject& clip : object.clippedBy) in = in && inside(clip, p);
     return in != object.inverse;
+}
+
+}  // namespace
+
+bool inside(const SceneObject& object, const glm::dvec3& point) {
+    // A primitive, the common case (CSG asks each child), without the recursion's bookkeeping.
+    if (object.clippedBy.empty() && !std::holds_alternative<Csg>(object.shape)) {
+        const glm::dvec3 p = object.transform.isIdentity() ? point : object.transform.inversePoint(point);
+        return shapeInside(object.shape, p) != object.inverse;
+    }
+    return insideCsgOrClipped(object, point);
 }
 
 bool fullyIntersectable(const SceneObject& object) {

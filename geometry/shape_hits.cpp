@@ -45,7 +45,9 @@ constexpr double kEpsilon = 1e-10;
 
 using Hits = std::vector<LocalHit>;
 
-void add(Hits& hits, double t, const glm::dvec3& normal, double minDistance, double maxDistance) {
+// Inlined: every primitive's every hit goes through it.
+[[gnu::always_inline]] inline void add(Hits& hits, double t, const glm::dvec3& normal, double minDistance,
+                                       double maxDistance) {
     if (t > minDistance && t < maxDistance) hits.push_back({t, normal});
 }
 
