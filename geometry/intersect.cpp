@@ -216,13 +216,12 @@ struct Search {
 Search nearestOf(const SceneObject& object, const Ray& ray, const Query& query, double below, bool inverted,
                  const Level* above, SurfaceHit& hit);
 
-// Whether the object's list, as hitsOf makes it in (query.lo, query.hi), is empty, from the search of its hits
-// nearer than `below` that every level keeps; listed again only where the search cannot tell.
+// Whether the object's list, as hitsOf makes it in (query.lo, query.hi), is empty, after a search of
+// its hits nearer than `below` that found none and saw none get past the object's own levels. Where
+// nothing bounded the search it tested every hit; otherwise the object's hits are listed again.
 bool listEmpty(const Search& search, const SceneObject& object, const Ray& ray, const Query& query, double below,
                bool inverted) {
-    if (search.empty) return true;
-    // Every hit was tested and none got past the object's own levels.
-    if (below >= query.hi) return true;
+    if (search.empty || below >= query.hi) return true;
     ScratchHits<SurfaceHit> listed;
     hitsOf(object, ray, query.lo, query.hi, inverted, *listed);
     return listed->empty();
