@@ -68,7 +68,7 @@ const Token& Parser::peek() {
                 continue;
             }
         }
-        return tokens_.peek();
+        return token;
     }
 }
 

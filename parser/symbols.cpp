@@ -1,52 +1,58 @@
 #include "parser/symbols.h"
 
 #include <algorithm>
+#include <iterator>
 
 namespace povtrace {
 
-SymbolSlot SymbolTable::find(const std::string& name) const {
-    for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope) {
-        const auto found = scope->names.find(name);
-        if (found != scope->names.end()) return found->second;
-    }
-    return nullptr;
+SymbolSlot& SymbolTable::bindingAt(const std::string& name, std::size_t depth) {
+    Bindings& bindings = names_[name];
+    auto at = bindings.end();
+    while (at != bindings.begin() && std::prev(at)->depth >= depth) --at;
+    if (at != bindings.end() && at->depth == depth) return at->slot;
+    scopes_[depth - 1].bound.push_back(&bindings);
+    return bindings.insert(at, Binding{depth, nullptr})->slot;
 }
 
 void SymbolTable::declare(const std::string& name, Symbol symbol) {
-    if (const SymbolSlot slot = find(name)) {
-        *slot = std::move(symbol);
+    if (const Binding* binding = visible(name)) {
+        *binding->slot = std::move(symbol);
         return;
     }
-    scopes_.front().names[name] = std::make_shared<Symbol>(std::move(symbol));
+    bindingAt(name, 1) = std::make_shared<Symbol>(std::move(symbol));
 }
 
 void SymbolTable::local(const std::string& name, Symbol symbol, ScopeId id) {
     if (id.depth < 1 || id.depth > scopes_.size() || scopes_[id.depth - 1].serial != id.serial) return;
-    auto& names = scopes_[id.depth - 1].names;
-    const auto found = names.find(name);
-    if (found != names.end()) *found->second = std::move(symbol);
-    else names[name] = std::make_shared<Symbol>(std::move(symbol));
+    SymbolSlot& slot = bindingAt(name, id.depth);
+    if (slot) *slot = std::move(symbol);
+    else slot = std::make_shared<Symbol>(std::move(symbol));
 }
 
-void SymbolTable::bind(const std::string& name, SymbolSlot slot) { scopes_.back().names[name] = std::move(slot); }
+void SymbolTable::bind(const std::string& name, SymbolSlot slot) { bindingAt(name, scopes_.size()) = std::move(slot); }
 
 bool SymbolTable::undefine(const std::string& name) {
-    for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope) {
-        const auto found = scope->names.find(name);
-        if (found != scope->names.end()) {
-            const bool wasDefined = found->second->defined();
-            scope->names.erase(found);
-            return wasDefined;
-        }
-    }
-    return false;
+    const auto found = names_.find(name);
+    if (found == names_.end() || found->second.empty()) return false;
+    const bool wasDefined = found->second.back().slot->defined();
+    found->second.pop_back();
+    return wasDefined;
+}
+
+void SymbolTable::closeScope() {
+    if (scopes_.size() <= 1) return;
+    // Deeper scopes are closed already, so what this one binds is last in each list.
+    const std::size_t depth = scopes_.size();
+    for (Bindings* bindings : scopes_.back().bound)
+        if (!bindings->empty() && bindings->back().depth == depth) bindings->pop_back();
+    scopes_.pop_back();
 }
 
 std::vector<std::string> SymbolTable::visibleNames() const {
     std::vector<std::string> names;
-    for (const auto& scope : scopes_)
-        for (const auto& [name, slot] : scope.names)
-            if (slot->defined()) names.push_back(name);
+    for (const auto& [name, bindings] : names_)
+        for (const Binding& binding : bindings)
+            if (binding.slot->defined()) names.push_back(name);
     return names;
 }
 

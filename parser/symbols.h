@@ -43,10 +43,13 @@ public:
     SymbolTable() { openScope(); }
 
     // The visible slot for `name`, innermost scope first; nullptr if none.
-    SymbolSlot find(const std::string& name) const;
+    SymbolSlot find(const std::string& name) const {
+        const Binding* binding = visible(name);
+        return binding ? binding->slot : nullptr;
+    }
     const Symbol* lookup(const std::string& name) const {
-        const SymbolSlot slot = find(name);
-        return slot && slot->defined() ? slot.get() : nullptr;
+        const Binding* binding = visible(name);
+        return binding && binding->slot->defined() ? binding->slot.get() : nullptr;
     }
 
     void declare(const std::string& name, Symbol symbol);  // #declare
@@ -67,19 +70,34 @@ public:
     bool undefine(const std::string& name);
 
     void openScope() { scopes_.push_back({{}, ++serials_}); }
-    void closeScope() {
-        if (scopes_.size() > 1) scopes_.pop_back();
-    }
+    void closeScope();
     std::size_t depth() const { return scopes_.size(); }
 
     // Every visible name, for "did you mean" suggestions.
     std::vector<std::string> visibleNames() const;
 
 private:
+    // One table for all scopes: each name maps to its bindings, outermost scope first, so that finding
+    // the visible one is a single hash lookup however deep macro calls and include files nest.
+    struct Binding {
+        std::size_t depth;  // of the scope it lives in, 1 for the global one
+        SymbolSlot slot;
+    };
+    using Bindings = std::vector<Binding>;
+    const Binding* visible(const std::string& name) const {
+        const auto found = names_.find(name);
+        return found == names_.end() || found->second.empty() ? nullptr : &found->second.back();
+    }
+    // The binding of `name` in the scope at `depth`, made (empty) if there is none.
+    SymbolSlot& bindingAt(const std::string& name, std::size_t depth);
+
     struct Scope {
-        std::unordered_map<std::string, SymbolSlot> names;
+        // The names bound in this scope, to unbind when it closes. Entries of names_ are never erased,
+        // so these stay valid; one may be listed twice, or no longer bound here after an #undef.
+        std::vector<Bindings*> bound;
         unsigned long serial = 0;
     };
+    std::unordered_map<std::string, Bindings> names_;
     std::vector<Scope> scopes_;
     unsigned long serials_ = 0;
 };

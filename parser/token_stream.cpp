@@ -2,6 +2,8 @@
 
 #include "lexer/diagnostic.h"
 
+#include <algorithm>
+
 namespace povtrace {
 
 namespace {
@@ -17,33 +19,56 @@ TokenStream::TokenStream(SourceManager& sources, FileId mainFile, std::vector<st
     levels_.push_back({Lexer(sources_, mainFile), LevelKind::File, {}});
 }
 
-void TokenStream::fill() {
-    while (levels_.back().putBack.empty()) {
-        Token token = levels_.back().lexer.next();
-        if (token.is(TokenKind::EndOfFile) && levels_.size() > 1) {
-            if (levels_.back().kind == LevelKind::Macro) {
-                // A macro's body ran into the end of its file: its #end is missing. Report it there.
-                levels_.back().putBack.push_back(std::move(token));
-                return;
-            }
+const Token* TokenStream::nextRecorded(Level& level) {
+    if (!level.recording) return nullptr;
+    // Each recording may use up to its own cap of the budget that all of them share.
+    const std::size_t recorded = level.recording->size();
+    std::size_t allowed = recorded >= kMaxRecordingTokens ? 0 : std::min(recordingBudget_, kMaxRecordingTokens - recorded);
+    const std::size_t before = allowed;
+    if (const Token* token = level.recording->at(level.nextRecorded, allowed)) {
+        recordingBudget_ -= before - allowed;
+        return token;
+    }
+    level.lexer = level.recording->frontier();
+    level.recording = nullptr;
+    return nullptr;
+}
+
+void TokenStream::replayFrom(Level& level, SourceLocation start) {
+    auto& recording = recordings_[{start.file, start.line, start.column}];
+    if (!recording) recording = std::make_unique<TokenRecording>(sources_, start);
+    level.recording = recording.get();
+    level.nextRecorded = 0;
+}
+
+const Token& TokenStream::peekSlowly() {
+    for (;;) {
+        Level& level = levels_.back();
+        if (!level.putBack.empty()) return level.putBack.back();
+        const Token* token = nextRecorded(level);
+        if (!token) token = &level.putBack.emplace_back(level.lexer.next());
+        // An included file's end pops its level silently. A macro's body that runs into the end of its
+        // file has lost its #end: the end of file stays, to be reported there.
+        if (token->is(TokenKind::EndOfFile) && levels_.size() > 1 && level.kind == LevelKind::File) {
             levels_.pop_back();
             if (onFileEnd_) onFileEnd_();
             continue;
         }
-        levels_.back().putBack.push_back(std::move(token));
+        return *token;
     }
 }
 
-const Token& TokenStream::peek() {
-    fill();
-    return levels_.back().putBack.back();
-}
-
 Token TokenStream::take() {
-    fill();
-    Token token = std::move(levels_.back().putBack.back());
-    levels_.back().putBack.pop_back();
-    return token;
+    const Token& next = peek();
+    Level& level = levels_.back();
+    if (!level.putBack.empty()) {
+        Token token = std::move(level.putBack.back());
+        level.putBack.pop_back();
+        return token;
+    }
+    // Taken from the recording. The end of the file repeats forever, as a lexer's does.
+    if (!next.is(TokenKind::EndOfFile)) ++level.nextRecorded;
+    return next;
 }
 
 void TokenStream::unget(Token token) { levels_.back().putBack.push_back(std::move(token)); }
@@ -76,6 +101,7 @@ void TokenStream::pushMacro(SourceLocation start) {
     if (levels_.size() >= kMaxDepth)
         throw SceneError(start, "too many nested macro calls (does a macro call itself without end?)");
     levels_.push_back({Lexer(sources_, start), LevelKind::Macro, {}});
+    replayFrom(levels_.back(), start);
 }
 
 void TokenStream::popMacro() {
@@ -85,7 +111,7 @@ void TokenStream::popMacro() {
 void TokenStream::seek(SourceLocation start) {
     Level& level = levels_.back();
     level.putBack.clear();
-    level.lexer = Lexer(sources_, start);
+    replayFrom(level, start);
 }
 
 }  // namespace povtrace

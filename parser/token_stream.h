@@ -8,9 +8,13 @@
 
 #include "lexer/lexer.h"
 #include "lexer/source.h"
+#include "lexer/token_recording.h"
 
 #include <filesystem>
 #include <functional>
+#include <map>
+#include <memory>
+#include <tuple>
 #include <vector>
 
 namespace povtrace {
@@ -22,7 +26,15 @@ public:
     // `libraryPaths` are searched, in order, after the scene's folder, for files the scene includes.
     TokenStream(SourceManager& sources, FileId mainFile, std::vector<std::filesystem::path> libraryPaths);
 
-    const Token& peek();
+    const Token& peek() {
+        // Most tokens come from a level's put-back stack or from a recording already made.
+        Level& level = levels_.back();
+        if (!level.putBack.empty()) return level.putBack.back();
+        if (level.recording)
+            if (const Token* token = level.recording->recorded(level.nextRecorded); token && !token->is(TokenKind::EndOfFile))
+                return *token;
+        return peekSlowly();
+    }
     Token take();
     // Puts `token` back; the next take() returns it.
     void unget(Token token);
@@ -50,19 +62,33 @@ public:
     }
 
 private:
-    void fill();
+    const Token& peekSlowly();
 
     SourceManager& sources_;
     std::filesystem::path sceneFolder_;
     std::vector<std::filesystem::path> libraryPaths_;
     // Tokens put back belong to the level they are put back on, so tokens read ahead of an #include
     // come after the included file, as they should.
+    // A level that reads text again (a macro body, a loop's next iteration) reads it from a recording
+    // of the tokens from that place on, shared by every call and iteration; past what may be recorded
+    // it lexes on by itself.
     struct Level {
-        Lexer lexer;
+        Lexer lexer;  // when `recording` is null
         LevelKind kind;
         std::vector<Token> putBack;  // a stack: back() comes next
+        TokenRecording* recording = nullptr;
+        std::size_t nextRecorded = 0;
     };
+    // The level's next token from its recording (recording it now if need be), or nullptr when it
+    // reads by itself, from now on if the recording may not grow.
+    const Token* nextRecorded(Level& level);
+    void replayFrom(Level& level, SourceLocation start);
     std::vector<Level> levels_;
+    // One recording per place read again, by where it starts. The caps keep a file read on and on
+    // after a loop (a mesh that follows one) from being held in memory as tokens.
+    std::map<std::tuple<FileId, std::uint32_t, std::uint32_t>, std::unique_ptr<TokenRecording>> recordings_;
+    static constexpr std::size_t kMaxRecordingTokens = std::size_t(1) << 17;
+    std::size_t recordingBudget_ = std::size_t(1) << 21;  // tokens all recordings together may still add
     std::function<void()> onFileEnd_;
 };
 
