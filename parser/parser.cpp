@@ -59,7 +59,7 @@ const Token& Parser::peek() {
             executeDirective();
             continue;
         }
-        if (token.is(TokenKind::Identifier)) {
+        if (token.is(TokenKind::Identifier) && !knownNotMacro(token)) {
             const Symbol* symbol = symbols_.lookup(token.text);
             if (symbol && symbol->macro) {
                 auto macro = symbol->macro;
@@ -67,6 +67,7 @@ const Token& Parser::peek() {
                 invokeMacro(name, std::move(macro));
                 continue;
             }
+            notMacro_ = {token.location, symbols_.generation()};
         }
         return token;
     }

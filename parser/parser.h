@@ -301,6 +301,19 @@ private:
     const Token& peek();
     Token take();
     const Token& peekRaw() { return tokens_.peek(); }
+    // The identifier peek() found last to name no macro, and the symbol table's generation then: rules
+    // peek at a token several times before taking it, and each look would hash its name again. The
+    // place stands for the token, since the text at a place is always the same identifier.
+    struct NotMacro {
+        SourceLocation location;
+        unsigned long generation = 0;
+    };
+    NotMacro notMacro_;
+    bool knownNotMacro(const Token& token) const {
+        return token.location.valid() && token.location.file == notMacro_.location.file &&
+               token.location.line == notMacro_.location.line && token.location.column == notMacro_.location.column &&
+               symbols_.generation() == notMacro_.generation;
+    }
     // Where an expression could go on with an operator, the next token is looked at raw: a directive
     // or macro there cannot be an operator, so the expression ends before it and it runs afterwards.
     // That keeps `#declare N = N + 1;` assigning before what follows, and `#while (C)` opening its

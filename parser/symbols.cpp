@@ -15,6 +15,7 @@ SymbolSlot& SymbolTable::bindingAt(const std::string& name, std::size_t depth) {
 }
 
 void SymbolTable::declare(const std::string& name, Symbol symbol) {
+    ++generation_;
     if (const Binding* binding = visible(name)) {
         *binding->slot = std::move(symbol);
         return;
@@ -23,15 +24,20 @@ void SymbolTable::declare(const std::string& name, Symbol symbol) {
 }
 
 void SymbolTable::local(const std::string& name, Symbol symbol, ScopeId id) {
+    ++generation_;
     if (id.depth < 1 || id.depth > scopes_.size() || scopes_[id.depth - 1].serial != id.serial) return;
     SymbolSlot& slot = bindingAt(name, id.depth);
     if (slot) *slot = std::move(symbol);
     else slot = std::make_shared<Symbol>(std::move(symbol));
 }
 
-void SymbolTable::bind(const std::string& name, SymbolSlot slot) { bindingAt(name, scopes_.size()) = std::move(slot); }
+void SymbolTable::bind(const std::string& name, SymbolSlot slot) {
+    ++generation_;
+    bindingAt(name, scopes_.size()) = std::move(slot);
+}
 
 bool SymbolTable::undefine(const std::string& name) {
+    ++generation_;
     const auto found = names_.find(name);
     if (found == names_.end() || found->second.empty()) return false;
     const bool wasDefined = found->second.back().slot->defined();
@@ -40,6 +46,7 @@ bool SymbolTable::undefine(const std::string& name) {
 }
 
 void SymbolTable::closeScope() {
+    ++generation_;
     if (scopes_.size() <= 1) return;
     // Deeper scopes are closed already, so what this one binds is last in each list.
     const std::size_t depth = scopes_.size();

@@ -69,9 +69,15 @@ public:
     // Removes the visible definition of `name`; false if there was none.
     bool undefine(const std::string& name);
 
-    void openScope() { scopes_.push_back({{}, ++serials_}); }
+    void openScope() {
+        scopes_.push_back({{}, ++serials_});
+        ++generation_;
+    }
     void closeScope();
     std::size_t depth() const { return scopes_.size(); }
+    // Changes whenever what a name finds may have changed (a declaration, a scope opened or closed),
+    // so that a caller can keep what it found meanwhile.
+    unsigned long generation() const { return generation_; }
 
     // Every visible name, for "did you mean" suggestions.
     std::vector<std::string> visibleNames() const;
@@ -100,6 +106,7 @@ private:
     std::unordered_map<std::string, Bindings> names_;
     std::vector<Scope> scopes_;
     unsigned long serials_ = 0;
+    unsigned long generation_ = 0;
 };
 
 // The visible name closest to `name` by edit distance, if one is close enough to be a likely typo.
