@@ -44,6 +44,16 @@ int hexDigitValue(char c) {
     return -1;
 }
 
+// The first of the characters in `stops` at or after `from`, or npos. A plain loop: the library's
+// find_first_of calls memchr once for every character it passes, which made comments cost more than code.
+template <std::size_t N>
+std::size_t findFirstOf(const std::string& text, std::size_t from, const char (&stops)[N]) {
+    for (std::size_t at = from; at < text.size(); ++at)
+        for (std::size_t k = 0; k + 1 < N; ++k)
+            if (text[at] == stops[k]) return at;
+    return std::string::npos;
+}
+
 // Designated initializers would read better, but GCC's -Wextra flags every member they leave out.
 Token makeToken(TokenKind kind, SourceLocation location, std::string text = {},
                 Keyword keyword = Keyword::None) {
@@ -220,7 +230,7 @@ void Lexer::skipTrivia() {
             if (peek(1) == '*') {
                 skipBlockComment();
             } else if (peek(1) == '/') {
-                const std::size_t end = text.find_first_of("\n\r", pos_);
+                const std::size_t end = findFirstOf(text, pos_, "\n\r");
                 advance((end == text.npos ? text.size() : end) - pos_);
             } else {
                 return;
@@ -239,7 +249,7 @@ void Lexer::skipBlockComment() {
     advance(2);
     int depth = 1;
     while (depth > 0) {
-        const std::size_t stop = text.find_first_of("*/\n\r", pos_);
+        const std::size_t stop = findFirstOf(text, pos_, "*/\n\r");
         if (stop == text.npos) throw SceneError(start, "unterminated comment");
         advance(stop - pos_);
         const char c = text[pos_];
@@ -308,7 +318,7 @@ Token Lexer::lexString(SourceLocation start) {
     std::string value;
     for (;;) {
         // Copy the plain run up to the next character that needs a decision in one go.
-        const std::size_t stop = text.find_first_of("\"\\\n\r", pos_);
+        const std::size_t stop = findFirstOf(text, pos_, "\"\\\n\r");
         if (stop == text.npos) throw SceneError(start, "unterminated string");
         value.append(text, pos_, stop - pos_);
         advance(stop - pos_);

@@ -1,7 +1,6 @@
 #include "lexer/source.h"
 
 #include <fstream>
-#include <iterator>
 #include <system_error>
 
 namespace povtrace {
@@ -11,6 +10,13 @@ namespace {
 // A line ends at "\n", "\r\n" or a lone "\r" (old Mac files); the lexer counts lines the same way.
 std::vector<std::uint32_t> findLineStarts(std::string_view text) {
     std::vector<std::uint32_t> starts{0};
+    // Most files break lines with "\n" alone: then a search for each one does, a byte at a time
+    // only where there is a "\r" too.
+    if (text.find('\r') == text.npos) {
+        for (std::size_t at = text.find('\n'); at != text.npos; at = text.find('\n', at + 1))
+            starts.push_back(static_cast<std::uint32_t>(at + 1));
+        return starts;
+    }
     for (std::size_t i = 0; i < text.size(); ++i) {
         if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
         if (text[i] == '\n' || text[i] == '\r') starts.push_back(static_cast<std::uint32_t>(i + 1));
@@ -36,7 +42,9 @@ std::optional<FileId> SourceManager::load(const std::filesystem::path& path, Sou
     if (!in) return std::nullopt;
     std::string text;
     try {
-        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        // In blocks: a character at a time through a stream buffer iterator cost as much as lexing.
+        char block[1 << 16];
+        while (in.read(block, sizeof block) || in.gcount() > 0) text.append(block, static_cast<std::size_t>(in.gcount()));
     } catch (const std::ios_base::failure&) {
         return std::nullopt;
     }
