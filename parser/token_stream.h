@@ -5,6 +5,7 @@
 // new file from its start; a macro call pushes one that reads the macro's body where it was defined.
 // A loop re-reads its body by moving the current level back to the loop's start. The end of an
 // included file pops its level silently; macro levels are popped by the parser at the macro's #end.
+// What is read again (macro bodies, loop bodies) is lexed once and then replayed from a recording.
 
 #include "lexer/lexer.h"
 #include "lexer/source.h"
