@@ -229,9 +229,10 @@ struct Tracer::NearestHit {
     template <typename Skip>
     void test(std::uint32_t index, double& maxDistance, Skip&& skip) {
         const Drawn& drawn = tracer.drawn_[index];
-        if (skip(*drawn.object)) return;
         const double limit = item >= 0 ? nextUp(maxDistance) : maxDistance;
-        if (!mayHit(drawn.box, ray, inverseDirection, limit)) return;
+        // The box first: it lies in drawn_, and most candidates miss it; the object's own flags are
+        // read only for those that may be hit.
+        if (!mayHit(drawn.box, ray, inverseDirection, limit) || skip(*drawn.object)) return;
         if (auto found = povtrace::nearestHit(*drawn.object, ray, minDistance, limit)) {
             if (item >= 0 && found->distance == maxDistance && !winsTie(index)) return;
             maxDistance = found->distance;
