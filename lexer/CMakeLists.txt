@@ -4,5 +4,6 @@ add_library(povtrace_lexer STATIC
   keyword.cpp
   token.cpp
   lexer.cpp
+  decimal_fast_path.cpp
 )
 target_include_directories(povtrace_lexer PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include "lexer/lexer.h"
 
+#include "lexer/decimal_fast_path.h"
 #include "lexer/diagnostic.h"
 
 #include <cfloat>
@@ -115,6 +116,7 @@ char simpleEscape(char letter) {
 // The value of a well-formed number spelling. A value too small for a double becomes zero (or a
 // denormal), as with strtod; one too large is an error, where povray would carry on with infinity.
 double numberValue(std::string_view spelling, SourceLocation start) {
+    if (const std::optional<double> exact = exactDecimalValue(spelling)) return *exact;
     const char* first = spelling.data();
     const char* last = first + spelling.size();
     double value = 0.0;

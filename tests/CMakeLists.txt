@@ -3,6 +3,7 @@ include(GoogleTest)
 # Unit tests: one executable, one file per module under test.
 add_executable(povtrace_unit_tests
   lexer_test.cpp
+  decimal_fast_path_test.cpp
   csg_nearest_test.cpp
   token_recording_test.cpp
   iridescence_test.cpp
