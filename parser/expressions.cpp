@@ -79,6 +79,18 @@ bool Parser::parseCondition() {
 // `select(1 < 2, ...)` are errors there, and `<4 0 0> <0 0 4>` is two vectors, not a comparison.
 Value Parser::parseExpression() {
     const ExpressionLevel level(*this);
+    // Most expressions are a lone number (vector components, mesh data): the rules below would each
+    // look for their operator in turn, where one look at what follows the number settles it. The
+    // number is read as parsePrimary reads it, and any operator goes on through the same rules.
+    if (peek().is(TokenKind::Number)) {
+        Value number(peek().number);
+        tokens_.skip();
+        switch (peekOperator().kind) {
+        case TokenKind::Dot: case TokenKind::Star: case TokenKind::Slash: case TokenKind::Plus: case TokenKind::Minus:
+            return parseAdditiveFrom(parseMultiplicativeFrom(parsePostfixFrom(std::move(number))));
+        default: return number;
+        }
+    }
     return parseAdditive();
 }
 
@@ -149,8 +161,10 @@ Value Parser::parseComparison() {
     }
 }
 
-Value Parser::parseAdditive() {
-    Value left = parseMultiplicative();
+Value Parser::parseAdditive() { return parseAdditiveFrom(parseMultiplicative()); }
+
+Value Parser::parseAdditiveFrom(Value first) {
+    Value left = std::move(first);
     for (;;) {
         const TokenKind kind = peekOperator().kind;
         if (kind != TokenKind::Plus && kind != TokenKind::Minus) return left;
@@ -164,8 +178,10 @@ Value Parser::parseAdditive() {
     }
 }
 
-Value Parser::parseMultiplicative() {
-    Value left = parseUnary();
+Value Parser::parseMultiplicative() { return parseMultiplicativeFrom(parseUnary()); }
+
+Value Parser::parseMultiplicativeFrom(Value first) {
+    Value left = std::move(first);
     for (;;) {
         const TokenKind kind = peekOperator().kind;
         if (kind != TokenKind::Star && kind != TokenKind::Slash) return left;
@@ -198,8 +214,10 @@ Value Parser::parseUnary() {
     return parsePostfix();
 }
 
-Value Parser::parsePostfix() {
-    Value value = parsePrimary();
+Value Parser::parsePostfix() { return parsePostfixFrom(parsePrimary()); }
+
+Value Parser::parsePostfixFrom(Value first) {
+    Value value = std::move(first);
     while (peekOperator().is(TokenKind::Dot)) {
         const Token dot = takeRaw();
         const Token member = take();
@@ -226,7 +244,11 @@ Value Parser::parsePostfix() {
 Value Parser::parsePrimary() {
     const Token& next = peek();
     switch (next.kind) {
-    case TokenKind::Number: return Value(take().number);
+    case TokenKind::Number: {
+        const double number = next.number;
+        tokens_.skip();
+        return Value(number);
+    }
     case TokenKind::String: return Value(take().text);
     case TokenKind::LeftParen: {
         take();

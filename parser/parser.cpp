@@ -100,13 +100,13 @@ Token Parser::take() {
 
 bool Parser::accept(TokenKind kind) {
     if (!peek().is(kind)) return false;
-    take();
+    tokens_.skip();
     return true;
 }
 
 bool Parser::accept(Keyword keyword) {
     if (!peek().is(keyword)) return false;
-    take();
+    tokens_.skip();
     return true;
 }
 

@@ -281,6 +281,11 @@ private:
     Value parseMultiplicative();
     Value parseUnary();
     Value parsePostfix();
+    // The same rules going on from a first operand already read: `first` is what the rule below
+    // them gave (parsePostfixFrom takes a primary).
+    Value parseAdditiveFrom(Value first);
+    Value parseMultiplicativeFrom(Value first);
+    Value parsePostfixFrom(Value first);
     Value parsePrimary();
     Value parseVectorLiteral();
     // `copyArrays` false gives a whole array without copying it, for dimensions() and the like.
@@ -300,6 +305,11 @@ private:
     // tokenizer does, so grammar rules never see them; raw...() do not (for directives' own operands).
     const Token& peek();
     Token take();
+    // take() where the token itself is not wanted.
+    void skip() {
+        peek();
+        tokens_.skip();
+    }
     const Token& peekRaw() { return tokens_.peek(); }
     // The identifier peek() found last to name no macro, and the symbol table's generation then: rules
     // peek at a token several times before taking it, and each look would hash its name again. The

@@ -71,6 +71,16 @@ Token TokenStream::take() {
     return next;
 }
 
+void TokenStream::skip() {
+    const Token& next = peek();
+    Level& level = levels_.back();
+    if (!level.putBack.empty()) {
+        level.putBack.pop_back();
+        return;
+    }
+    if (!next.is(TokenKind::EndOfFile)) ++level.nextRecorded;
+}
+
 void TokenStream::unget(Token token) { levels_.back().putBack.push_back(std::move(token)); }
 
 std::filesystem::path TokenStream::resolve(const std::string& name) const {

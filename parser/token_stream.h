@@ -37,6 +37,8 @@ public:
         return peekSlowly();
     }
     Token take();
+    // Passes the next token by, as take() does, without handing it out.
+    void skip();
     // Puts `token` back; the next take() returns it.
     void unget(Token token);
 
