@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(povtrace_unit_tests
   lexer_test.cpp
   decimal_fast_path_test.cpp
+  crackle_neighbourhood_test.cpp
   csg_nearest_test.cpp
   token_recording_test.cpp
   iridescence_test.cpp

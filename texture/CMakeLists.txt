@@ -2,6 +2,7 @@
 # scene model and the renderer (and the parser, which reports what cannot be looked up yet).
 add_library(povtrace_texture STATIC
   cell_patterns.cpp
+  crackle_neighbourhood.cpp
   default_maps.cpp
   discrete_patterns.cpp
   fractal_patterns.cpp

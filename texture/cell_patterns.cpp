@@ -1,10 +1,11 @@
 // Patterns of random cells: cells (a random value per unit cube) and crackle (the distances to the
 // nearest random points, one point per unit cube, a Voronoi diagram), as POV-Ray 3.7 computes them.
 //
-// POV-Ray caches each cube's neighbourhood of points between lookups; the cache changes nothing in
-// the values, so the points are simply computed again here.
+// Crackle's points around a cube come from texture/crackle_neighbourhood.h, which keeps the last
+// cube's, as POV-Ray caches them between lookups.
 
 #include "scene/noise.h"
+#include "texture/crackle_neighbourhood.h"
 #include "texture/pattern_functions.h"
 #include "texture/pattern_random.h"
 
@@ -19,29 +20,6 @@ namespace povtrace {
 namespace {
 
 constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
-
-// The random point of unit cube (x, y, z).
-glm::dvec3 cellPoint(int x, int y, int z) {
-    const std::size_t seed = std::size_t(hashCell(x & 0xfff, y & 0xfff, z & 0xfff));
-    return {x + patternRandom(seed), y + patternRandom(seed + 1), z + patternRandom(seed + 2)};
-}
-
-// The 81 cubes whose point may be nearest to a point in the cube at the origin: offsets of -2 to 2
-// on each axis, with at most one of them 2 away. In POV-Ray's order, which decides ties.
-std::array<glm::ivec3, 81> buildNeighbours() {
-    std::array<glm::ivec3, 81> offsets{};
-    std::size_t n = 0;
-    for (int x = -2; x <= 2; ++x)
-        for (int y = -2; y <= 2; ++y)
-            for (int z = -2; z <= 2; ++z)
-                if ((std::abs(x) == 2) + (std::abs(y) == 2) + (std::abs(z) == 2) <= 1) offsets[n++] = {x, y, z};
-    return offsets;
-}
-
-const std::array<glm::ivec3, 81>& neighbours() {
-    static const std::array<glm::ivec3, 81> offsets = buildNeighbours();
-    return offsets;
-}
 
 // The distance measure of crackle's `metric`, before its root is taken: squared for 2, the sum of
 // the coordinates for 1, the sum of their powers otherwise.
@@ -76,11 +54,8 @@ double cracklePattern(const Pattern& pattern, const glm::dvec3& p, const Pattern
     const Metric metric{crackle.metric};
     // floor, not POV-Ray's FLOOR, so that the cells do not mirror about 0.
     const glm::ivec3 cube{int(std::floor(p.x - kEpsilon)), int(std::floor(p.y - kEpsilon)), int(std::floor(p.z - kEpsilon))};
-    const auto& offsets = neighbours();
-    auto pointOf = [&](std::size_t i) {
-        const glm::ivec3 c = cube + offsets[i];
-        return cellPoint(c.x, c.y, c.z);
-    };
+    const auto& points = crackleNeighbourhood(cube);
+    auto pointOf = [&](std::size_t i) { return points[i]; };
 
     // The three smallest distances, kept in order, and which point is nearest.
     double d[3];
@@ -89,7 +64,7 @@ double cracklePattern(const Pattern& pattern, const glm::dvec3& p, const Pattern
     if (d[1] < d[0]) std::swap(d[0], d[1]), nearest = 1;
     if (d[2] < d[0]) std::swap(d[0], d[2]), nearest = 2;
     if (d[2] < d[1]) std::swap(d[1], d[2]);
-    for (std::size_t i = 3; i < offsets.size(); ++i) {
+    for (std::size_t i = 3; i < points.size(); ++i) {
         const double sum = metric(pointOf(i) - p);
         if (sum < d[0]) {
             d[2] = d[1];

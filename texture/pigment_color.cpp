@@ -159,4 +159,10 @@ Color pigmentColor(const Pigment& pigment, const glm::dvec3& point, const Lookup
     return colorAt(pigment, point, settings, surface);
 }
 
+Color pigmentColor(const Pigment& pigment, bool evaluable, const glm::dvec3& point, const LookupSettings& settings,
+                   const SurfacePoint* surface) {
+    if (pigment.pattern.kind != PatternKind::Plain && !evaluable) return Color{};
+    return colorAt(pigment, point, settings, surface);
+}
+
 }  // namespace povtrace

@@ -26,5 +26,9 @@ std::optional<Color> findPigmentColor(const Pigment& pigment, const glm::dvec3& 
 // `surface`, where there is one, is what slope and aoi read.
 Color pigmentColor(const Pigment& pigment, const glm::dvec3& point, const LookupSettings& settings,
                    const SurfacePoint* surface = nullptr);
+// pigmentColor for a caller that has asked unevaluatedPart once already: `evaluable` is its answer
+// (empty), so that a pigment looked up again and again is not checked again each time.
+Color pigmentColor(const Pigment& pigment, bool evaluable, const glm::dvec3& point, const LookupSettings& settings,
+                   const SurfacePoint* surface = nullptr);
 
 }  // namespace povtrace

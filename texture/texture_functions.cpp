@@ -27,7 +27,7 @@ PigmentColorFunction::PigmentColorFunction(Pigment pigment)
     : pigment_(std::move(pigment)), supported_(unevaluatedPart(pigment_).empty()) {}
 
 void PigmentColorFunction::evaluate(const double* arguments, double* result, const FunctionContext& context) const {
-    const Color c = pigmentColor(pigment_, glm::dvec3(arguments[0], arguments[1], arguments[2]), settingsFor(context));
+    const Color c = pigmentColor(pigment_, supported_, glm::dvec3(arguments[0], arguments[1], arguments[2]), settingsFor(context));
     result[0] = c.rgb.r;
     result[1] = c.rgb.g;
     result[2] = c.rgb.b;
