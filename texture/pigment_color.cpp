@@ -115,18 +115,17 @@ Color colorAt(const Pigment& pigment, const glm::dvec3& point, const LookupSetti
         return Color{};
     }
     const double value = patternValue(pattern, p, settings, surface);
-    const ColorMap& defaults = defaultColorMap(pattern);
     if (isList(pattern.kind)) {
         std::optional<Color> found;
         if (const auto* map = std::get_if<ColorMap>(&pigment.map)) found = listEntry(map->entries, value, plain);
         if (const auto* entries = subPigments(pigment)) found = listEntry(*entries, value, subPigment);
-        return found ? *found : defaultListEntry(defaults, value);
+        return found ? *found : defaultListEntry(defaultColorMap(pattern), value);
     }
     if (const auto* map = std::get_if<ColorMap>(&pigment.map); map && !map->entries.empty())
         return lookUp(map->entries, value, plain);
     if (const auto* entries = subPigments(pigment); entries && !entries->empty())
         return lookUp(*entries, value, subPigment);
-    return lookUp(defaults.entries, value, plain);
+    return lookUp(defaultColorMap(pattern).entries, value, plain);
 }
 
 }  // namespace
