@@ -443,28 +443,31 @@ Value Parser::parseArrayDeclaration() {
 }
 
 Value Parser::parseVectorLiteral() {
-    const Token open = take();
-    std::vector<double> components;
+    const SourceLocation open = peek().location;
+    skip();
+    // Read straight into the vector: it holds 5, and past that the components are only counted, for
+    // the message.
+    VectorValue v;
+    std::size_t count = 0;
     ++insideVector_;
     for (;;) {
         const SourceLocation where = peek().location;
         const Value component = parseExpression();
         if (!component.isFloat()) throw SceneError(where, "a vector's components must be floats");
-        components.push_back(component.number());
+        if (count < 5) v[int(count)] = component.number();
+        ++count;
         // POV-Ray lets the commas go: <0 20 0> is <0, 20, 0>; and a last comma is harmless: <1, 2, 3,>.
         if (accept(TokenKind::Comma)) {
             if (peek().is(TokenKind::RightAngle)) break;
             continue;
         }
-        if (peek().is(TokenKind::RightAngle) || components.size() >= 5) break;
+        if (peek().is(TokenKind::RightAngle) || count >= 5) break;
     }
     --insideVector_;
     expect(TokenKind::RightAngle, "to close the vector");
-    if (components.size() < 2 || components.size() > 5)
-        throw SceneError(open.location, "a vector has 2 to 5 components, this one has " + std::to_string(components.size()));
-    VectorValue v;
-    v.size = int(components.size());
-    for (std::size_t i = 0; i < components.size(); ++i) v[int(i)] = components[i];
+    if (count < 2 || count > 5)
+        throw SceneError(open, "a vector has 2 to 5 components, this one has " + std::to_string(count));
+    v.size = int(count);
     return Value(v);
 }
 
