@@ -270,7 +270,7 @@ void Lexer::skipBlockComment() {
 }
 
 Token Lexer::punctuation(TokenKind kind, SourceLocation start, std::size_t length) {
-    Token token = makeToken(kind, start, file_->text.substr(pos_, length));
+    Token token = makeToken(kind, start, std::string(file_->text.data() + pos_, length));
     advance(length);
     return token;
 }
