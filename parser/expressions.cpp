@@ -79,6 +79,18 @@ bool Parser::parseCondition() {
 // `select(1 < 2, ...)` are errors there, and `<4 0 0> <0 0 4>` is two vectors, not a comparison.
 Value Parser::parseExpression() {
     const ExpressionLevel level(*this);
+    // Most expressions are a lone number (vector components, mesh data): the rules below would each
+    // look for their operator in turn, where one look at what follows the number settles it. The
+    // number is read as parsePrimary reads it, and any operator goes on through the same rules.
+    if (peek().is(TokenKind::Number)) {
+        Value number(peek().number);
+        tokens_.skip();
+        switch (peekOperator().kind) {
+        case TokenKind::Dot: case TokenKind::Star: case TokenKind::Slash: case TokenKind::Plus: case TokenKind::Minus:
+            return parseAdditiveFrom(parseMultiplicativeFrom(parsePostfixFrom(std::move(number))));
+        default: return number;
+        }
+    }
     return parseAdditive();
 }
 
@@ -149,8 +161,10 @@ Value Parser::parseComparison() {
     }
 }
 
-Value Parser::parseAdditive() {
-    Value left = parseMultiplicative();
+Value Parser::parseAdditive() { return parseAdditiveFrom(parseMultiplicative()); }
+
+Value Parser::parseAdditiveFrom(Value first) {
+    Value left = std::move(first);
     for (;;) {
         const TokenKind kind = peekOperator().kind;
         if (kind != TokenKind::Plus && kind != TokenKind::Minus) return left;
@@ -164,8 +178,10 @@ Value Parser::parseAdditive() {
     }
 }
 
-Value Parser::parseMultiplicative() {
-    Value left = parseUnary();
+Value Parser::parseMultiplicative() { return parseMultiplicativeFrom(parseUnary()); }
+
+Value Parser::parseMultiplicativeFrom(Value first) {
+    Value left = std::move(first);
     for (;;) {
         const TokenKind kind = peekOperator().kind;
         if (kind != TokenKind::Star && kind != TokenKind::Slash) return left;
@@ -198,8 +214,10 @@ Value Parser::parseUnary() {
     return parsePostfix();
 }
 
-Value Parser::parsePostfix() {
-    Value value = parsePrimary();
+Value Parser::parsePostfix() { return parsePostfixFrom(parsePrimary()); }
+
+Value Parser::parsePostfixFrom(Value first) {
+    Value value = std::move(first);
     while (peekOperator().is(TokenKind::Dot)) {
         const Token dot = takeRaw();
         const Token member = take();
@@ -226,7 +244,11 @@ Value Parser::parsePostfix() {
 Value Parser::parsePrimary() {
     const Token& next = peek();
     switch (next.kind) {
-    case TokenKind::Number: return Value(take().number);
+    case TokenKind::Number: {
+        const double number = next.number;
+        tokens_.skip();
+        return Value(number);
+    }
     case TokenKind::String: return Value(take().text);
     case TokenKind::LeftParen: {
         take();
@@ -421,28 +443,31 @@ Value Parser::parseArrayDeclaration() {
 }
 
 Value Parser::parseVectorLiteral() {
-    const Token open = take();
-    std::vector<double> components;
+    const SourceLocation open = peek().location;
+    skip();
+    // Read straight into the vector: it holds 5, and past that the components are only counted, for
+    // the message.
+    VectorValue v;
+    std::size_t count = 0;
     ++insideVector_;
     for (;;) {
         const SourceLocation where = peek().location;
         const Value component = parseExpression();
         if (!component.isFloat()) throw SceneError(where, "a vector's components must be floats");
-        components.push_back(component.number());
+        if (count < 5) v[int(count)] = component.number();
+        ++count;
         // POV-Ray lets the commas go: <0 20 0> is <0, 20, 0>; and a last comma is harmless: <1, 2, 3,>.
         if (accept(TokenKind::Comma)) {
             if (peek().is(TokenKind::RightAngle)) break;
             continue;
         }
-        if (peek().is(TokenKind::RightAngle) || components.size() >= 5) break;
+        if (peek().is(TokenKind::RightAngle) || count >= 5) break;
     }
     --insideVector_;
     expect(TokenKind::RightAngle, "to close the vector");
-    if (components.size() < 2 || components.size() > 5)
-        throw SceneError(open.location, "a vector has 2 to 5 components, this one has " + std::to_string(components.size()));
-    VectorValue v;
-    v.size = int(components.size());
-    for (std::size_t i = 0; i < components.size(); ++i) v[int(i)] = components[i];
+    if (count < 2 || count > 5)
+        throw SceneError(open, "a vector has 2 to 5 components, this one has " + std::to_string(count));
+    v.size = int(count);
     return Value(v);
 }
 
