@@ -2,6 +2,7 @@
 // last bit, as the nearest of allHits' list (the first of the nearest where several tie).
 
 #include "geometry/intersect.h"
+#include "tests/scene_objects.h"
 
 #include <gtest/gtest.h>
 
@@ -11,20 +12,6 @@
 
 namespace povtrace {
 namespace {
-
-SceneObject object(Shape shape, Transform transform = {}) {
-    SceneObject o;
-    o.shape = std::move(shape);
-    o.transform = transform;
-    return o;
-}
-
-SceneObject csg(CsgKind kind, std::vector<SceneObject> children, Transform transform = {}) {
-    Csg c;
-    c.kind = kind;
-    c.children = std::move(children);
-    return object(c, transform);
-}
 
 // The first of the nearest in allHits' list, as nearestHit used to take it.
 std::optional<SurfaceHit> nearestListed(const SceneObject& o, const Ray& ray) {

@@ -6,6 +6,7 @@
 #include "geometry/intersect.h"
 #include "geometry/roots.h"
 #include "tests/shape_test_support.h"
+#include "tests/scene_objects.h"
 
 #include <gtest/gtest.h>
 
@@ -13,13 +14,6 @@
 
 namespace povtrace {
 namespace {
-
-SceneObject object(Shape shape, Transform transform = {}) {
-    SceneObject o;
-    o.shape = std::move(shape);
-    o.transform = transform;
-    return o;
-}
 
 void expectVec(const glm::dvec3& actual, const glm::dvec3& expected, double tolerance = 1e-9) {
     EXPECT_NEAR(actual.x, expected.x, tolerance);
@@ -189,13 +183,6 @@ TEST(Mesh, EveryTriangleAndTheInsideVector) {
     mesh.insideVector = glm::dvec3(0, 1, 0);
     EXPECT_TRUE(inside(object(mesh), {0, 0.5, 0}));  // one crossing upward
     EXPECT_FALSE(inside(object(mesh), {0, 1.5, 0}));
-}
-
-SceneObject csg(CsgKind kind, std::vector<SceneObject> children) {
-    Csg c;
-    c.kind = kind;
-    c.children = std::move(children);
-    return object(c);
 }
 
 TEST(Csg, UnionMergeIntersectionDifference) {

@@ -9,6 +9,7 @@
 #include "lexer/source.h"
 #include "parser/parser.h"
 #include "tests/shape_test_support.h"
+#include "tests/scene_objects.h"
 
 #include <gtest/gtest.h>
 
@@ -53,12 +54,6 @@ Polynomial unitSphere() { return polynomialOf(2, {{{2, 0, 0}, 1}, {{0, 2, 0}, 1}
 
 // y - x^3: a cubic.
 Polynomial cubicCurve() { return polynomialOf(3, {{{3, 0, 0}, -1}, {{0, 1, 0}, 1}}); }
-
-SceneObject object(Shape shape) {
-    SceneObject o;
-    o.shape = std::move(shape);
-    return o;
-}
 
 std::vector<double> sorted(const PolynomialRoots& roots, int count) {
     std::vector<double> r(roots.begin(), roots.begin() + count);
