@@ -16,6 +16,7 @@ add_library(povtrace_geometry STATIC
   isosurface_hits.cpp
   parametric_hits.cpp
   intersect.cpp
+  csg_child_boxes.cpp
   bounds.cpp
   kd_tree.cpp
   corner_weights.cpp

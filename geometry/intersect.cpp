@@ -1,4 +1,5 @@
 #include "geometry/intersect.h"
+#include "geometry/csg_child_boxes.h"
 #include "geometry/scratch_hits.h"
 #include "geometry/shape_hits.h"
 
@@ -10,6 +11,23 @@
 namespace povtrace {
 
 namespace {
+
+// Child i's box, or null where the CSG's boxes were never worked out (a CSG not placed in a scene).
+const CsgChildBox* childBox(const Csg& csg, std::size_t i) {
+    return csg.childBoxes.size() == csg.children.size() ? &csg.childBoxes[i] : nullptr;
+}
+
+// The least distance at which the ray, in the CSG's space, may meet child i between lo and hi
+// (infinity: never), as its box tells.
+double childEntry(const Csg& csg, std::size_t i, const Ray& ray, double lo, double hi) {
+    const CsgChildBox* box = childBox(csg, i);
+    return box ? boxEntry(*box, ray, lo, hi) : lo;
+}
+
+bool closedSolidChild(const Csg& csg, std::size_t i) {
+    const CsgChildBox* box = childBox(csg, i);
+    return box ? box->closedSolid : insideChangesOnlyAtHits(csg.children[i]);
+}
 
 // Whether the point on child `skip`'s surface lies where a CSG of this kind keeps surface: anywhere
 // for a union, inside every other child for an intersection, outside every other child for a merge.
@@ -31,9 +49,7 @@ bool csgKeeps(const Csg& csg, CsgKind kind, std::size_t skip, const glm::dvec3& 
 
 void hitsOf(const SceneObject& object, const Ray& ray, double lo, double hi, bool inverted, std::vector<SurfaceHit>& hits);
 
-// Whether the object's inside changes only where a ray crosses one of the surfaces hitsOf finds: a
-// closed solid, or CSG of them, neither clipped nor bounded. (An open cylinder, a disc or a clip
-// lets a ray pass from outside to inside with no hit.)
+// insideChangesOnlyAtHits' answer by shape (intersect.h).
 struct ClosedSolid {
     bool operator()(const Csg& csg) const;
     bool operator()(const Cylinder& cylinder) const { return !cylinder.open; }
@@ -46,15 +62,6 @@ struct ClosedSolid {
     template <typename Other>
     bool operator()(const Other&) const { return false; }
 };
-
-bool insideChangesOnlyAtHits(const SceneObject& object) {
-    if (!object.clippedBy.empty() || !object.boundedBy.empty()) return false;
-    return std::visit(ClosedSolid{}, object.shape);
-}
-
-bool ClosedSolid::operator()(const Csg& csg) const {
-    return std::all_of(csg.children.begin(), csg.children.end(), insideChangesOnlyAtHits);
-}
 
 // The hits in the object's own space, normals there too. `inverted`: the object lies inside an odd or
 // even number of inversions, at least one (subtracted by a difference, or given `inverse`). POV-Ray
@@ -80,12 +87,12 @@ void localHits(const SceneObject& object, const Ray& ray, double lo, double hi, 
         const SceneObject& child = csg->children[i];
         const bool subtracted = csg->kind == CsgKind::Difference && i > 0;
         const std::size_t first = hits.size();
-        hitsOf(child, ray, lo, hi, inverted || subtracted, hits);
+        if (childEntry(*csg, i, ray, lo, hi) != INFINITY) hitsOf(child, ray, lo, hi, inverted || subtracted, hits);
         // An intersection lies within every child and a difference within its first: a ray that
         // crosses no surface of such a child and starts outside it meets nothing of the CSG, and the
         // other children need no testing. (POV-Ray tests them all; the hits kept are the same.)
         const bool within = kind == CsgKind::Intersection || (kind == CsgKind::Difference && i == 0);
-        if (within && hits.size() == first && insideChangesOnlyAtHits(child) && !inside(child, ray.at(lo))) {
+        if (within && hits.size() == first && closedSolidChild(*csg, i) && !inside(child, ray.at(lo))) {
             hits.resize(start);
             return;
         }
@@ -288,7 +295,12 @@ Search nearestOfCsg(const Csg& csg, const Ray& local, const Query& query, double
         const double bound = best.found ? out.distance : below;
         // Most children are primitives that nothing clips or bounds: straight to their hits.
         Search found;
-        if (child.clippedBy.empty() && child.boundedBy.empty() && !std::holds_alternative<Csg>(child.shape)) {
+        const double entry = childEntry(csg, i, local, query.lo, query.hi);
+        if (entry == INFINITY) {
+            found.empty = true;  // as the child's own search would find it
+        } else if (entry >= bound) {
+            // Its hits all lie beyond the nearest so far: the search would test none of them.
+        } else if (child.clippedBy.empty() && child.boundedBy.empty() && !std::holds_alternative<Csg>(child.shape)) {
             found = child.transform.isIdentity()
                         ? nearestOfPrimitive(child, local, query, bound, levels, out)
                         : nearestOfPrimitive(child, inObjectSpace(child, local), query, bound, levels, out);
@@ -299,8 +311,8 @@ Search nearestOfCsg(const Csg& csg, const Ray& local, const Query& query, double
         // localHits' shortcut: a child that every kept surface lies within, which the ray starts
         // outside and never crosses, leaves the CSG nothing.
         const bool within = kind == CsgKind::Intersection || (kind == CsgKind::Difference && i == 0);
-        if (within && !found.found && found.rejectedAt > depthOf(levels) && !inside(child, local.at(query.lo)) &&
-            insideChangesOnlyAtHits(child) && listEmpty(found, child, local, query, bound, inverted || subtracted)) {
+        if (within && !found.found && found.rejectedAt > depthOf(levels) && closedSolidChild(csg, i) &&
+            !inside(child, local.at(query.lo)) && listEmpty(found, child, local, query, bound, inverted || subtracted)) {
             if (before) out = *before;
             Search none;
             none.empty = true;
@@ -411,6 +423,19 @@ bool inside(const SceneObject& object, const glm::dvec3& point) {
     }
     return insideCsgOrClipped(object, point);
 }
+
+bool insideChangesOnlyAtHits(const SceneObject& object) {
+    if (!object.clippedBy.empty() || !object.boundedBy.empty()) return false;
+    return std::visit(ClosedSolid{}, object.shape);
+}
+
+namespace {
+
+bool ClosedSolid::operator()(const Csg& csg) const {
+    return std::all_of(csg.children.begin(), csg.children.end(), insideChangesOnlyAtHits);
+}
+
+}  // namespace
 
 bool fullyIntersectable(const SceneObject& object) {
     const auto* csg = std::get_if<Csg>(&object.shape);

@@ -34,6 +34,11 @@ std::optional<SurfaceHit> nearestHit(const SceneObject& object, const Ray& ray, 
 // Whether `point` (in the same space as a ray would be) is inside the object, as POV-Ray's inside().
 bool inside(const SceneObject& object, const glm::dvec3& point);
 
+// Whether the object's inside changes only where a ray crosses one of the surfaces allHits finds: a
+// closed solid, or CSG of them, neither clipped nor bounded. (An open cylinder, a disc or a clip
+// lets a ray pass from outside to inside with no hit.)
+bool insideChangesOnlyAtHits(const SceneObject& object);
+
 // Whether every primitive in the object (CSG children, clipping objects) has a surface the geometry
 // module intersects.
 bool fullyIntersectable(const SceneObject& object);

@@ -4,6 +4,7 @@
 #include "parser/lookup.h"
 #include "scene/texture_transform.h"
 
+#include "geometry/csg_child_boxes.h"
 #include "geometry/intersect.h"
 #include "geometry/shape_hits.h"
 #include "geometry/text.h"
@@ -246,6 +247,7 @@ void Parser::placeInScene(SceneObject object) {
     const bool keepWhole = !object.clippedBy.empty() || !object.boundedBy.empty() || object.inverse ||
                            object.interiorTexture.has_value();
     if (!csg || csg->kind != CsgKind::Union || csg->lightGroup || keepWhole) {
+        boxCsgChildren(object);  // its transformations are final now
         scene_.objects.push_back(std::move(object));
         return;
     }

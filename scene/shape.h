@@ -176,6 +176,17 @@ struct SphereSweep {
 // union, merge, intersection, difference. A union's children are drawn as they are; the others need
 // each child's inside, which the renderer does not have yet. light_group is a union of its own kind.
 enum class CsgKind { Union, Merge, Intersection, Difference };
+
+// What the geometry works out once about a CSG's child, so that rays need not (geometry/csg_child_boxes.h).
+struct CsgChildBox {
+    // In the CSG's own space, rounded outwards: every hit of the child lies within. Only where `bounded`:
+    // a child the box cannot hold (unbounded, inverse, shapes whose hits it may not hold) is always tested.
+    glm::dvec3 minimum{0.0};
+    glm::dvec3 maximum{0.0};
+    bool bounded = false;
+    bool closedSolid = false;  // its inside changes only where a ray crosses one of its hits
+};
+
 struct Csg {
     CsgKind kind = CsgKind::Union;
     std::vector<SceneObject> children;
@@ -186,6 +197,8 @@ struct Csg {
     bool lightGroup = false;
     bool globalLights = false;  // light_group's global_lights: the scene's lights reach its children too
     bool splitUnion = true;  // split_union off: a union drawn as one object (for photons)
+    // One per child once the object is placed in the scene; empty (every child tested) until then.
+    std::vector<CsgChildBox> childBoxes;
 };
 
 using Shape = std::variant<Sphere, Plane, Csg, Box, Cylinder, Cone, Disc, Torus, Triangle, SmoothTriangle, Polygon,

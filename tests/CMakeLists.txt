@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(povtrace_unit_tests
   lexer_test.cpp
   csg_nearest_test.cpp
+  csg_child_boxes_test.cpp
   token_recording_test.cpp
   iridescence_test.cpp
   fake_caustics_test.cpp
