@@ -6,6 +6,7 @@ add_executable(povtrace_unit_tests
   decimal_fast_path_test.cpp
   crackle_neighbourhood_test.cpp
   csg_nearest_test.cpp
+  csg_child_boxes_test.cpp
   token_recording_test.cpp
   iridescence_test.cpp
   fake_caustics_test.cpp
