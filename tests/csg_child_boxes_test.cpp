@@ -3,6 +3,7 @@
 #include "geometry/csg_child_boxes.h"
 #include "geometry/intersect.h"
 #include "geometry/statistics.h"
+#include "tests/scene_objects.h"
 
 #include <gtest/gtest.h>
 
@@ -12,23 +13,14 @@
 namespace povtrace {
 namespace {
 
-SceneObject object(Shape shape, Transform transform = {}) {
-    SceneObject o;
-    o.shape = std::move(shape);
-    o.transform = transform;
-    return o;
-}
-
 SceneObject inverted(SceneObject o) {
     o.inverse = true;
     return o;
 }
 
-SceneObject csg(CsgKind kind, std::vector<SceneObject> children) {
-    Csg c;
-    c.kind = kind;
-    c.children = std::move(children);
-    SceneObject o = object(c);
+// A CSG with its children's boxes, as the parser leaves one placed in the scene.
+SceneObject boxedCsg(CsgKind kind, std::vector<SceneObject> children) {
+    SceneObject o = csg(kind, std::move(children));
     boxCsgChildren(o);
     return o;
 }
@@ -36,7 +28,7 @@ SceneObject csg(CsgKind kind, std::vector<SceneObject> children) {
 std::uint64_t sphereTests() { return collectStatistics().shapeTests[Shape(Sphere{}).index()]; }
 
 TEST(CsgChildBoxes, ChildTheRayCannotMeetIsNotTested) {
-    const SceneObject pair = csg(CsgKind::Union, {object(Sphere{{0, 0, 0}, 1}), object(Sphere{{10, 0, 0}, 1})});
+    const SceneObject pair = boxedCsg(CsgKind::Union, {object(Sphere{{0, 0, 0}, 1}), object(Sphere{{10, 0, 0}, 1})});
     const Ray ray{{0, 0, -5}, {0, 0, 1}};
     resetStatistics();
     const auto hit = nearestHit(pair, ray, 1e-6, INFINITY);
@@ -51,7 +43,7 @@ TEST(CsgChildBoxes, ChildTheRayCannotMeetIsNotTested) {
 
 TEST(CsgChildBoxes, ChildBeyondTheNearestHitIsNotTested) {
     // Along z the second sphere lies behind the first: its hits cannot be the nearest.
-    const SceneObject row = csg(CsgKind::Union, {object(Sphere{{0, 0, 0}, 1}), object(Sphere{{0, 0, 10}, 1})});
+    const SceneObject row = boxedCsg(CsgKind::Union, {object(Sphere{{0, 0, 0}, 1}), object(Sphere{{0, 0, 10}, 1})});
     resetStatistics();
     const auto hit = nearestHit(row, Ray{{0, 0, -5}, {0, 0, 1}}, 1e-6, INFINITY);
     ASSERT_TRUE(hit);
@@ -63,7 +55,7 @@ TEST(CsgChildBoxes, HitOnTheBoxFaceIsKept) {
     // 0.7 is a little more than its nearest float, so bounds() puts the face at x = 0.69999998: the
     // child's box must be grown back past it, or the ray grazing the face x = 0.7 would skip the box.
     const SceneObject pair =
-        csg(CsgKind::Union, {object(Box{{0, 0, 0}, {0.7, 1, 1}}), object(Sphere{{10, 0, 0}, 1})});
+        boxedCsg(CsgKind::Union, {object(Box{{0, 0, 0}, {0.7, 1, 1}}), object(Sphere{{10, 0, 0}, 1})});
     const CsgChildBox& box = std::get<Csg>(pair.shape).childBoxes[0];
     ASSERT_TRUE(box.bounded);
     EXPECT_GE(box.maximum.x, 0.7);
@@ -78,7 +70,7 @@ TEST(CsgChildBoxes, HitOnTheBoxFaceIsKept) {
 
 TEST(CsgChildBoxes, InverseChildIsAlwaysTested) {
     const SceneObject pair =
-        csg(CsgKind::Intersection, {object(Sphere{{0, 0, 0}, 1}), inverted(object(Sphere{{10, 0, 0}, 1}))});
+        boxedCsg(CsgKind::Intersection, {object(Sphere{{0, 0, 0}, 1}), inverted(object(Sphere{{10, 0, 0}, 1}))});
     EXPECT_TRUE(std::get<Csg>(pair.shape).childBoxes[0].bounded);
     EXPECT_FALSE(std::get<Csg>(pair.shape).childBoxes[1].bounded);
     resetStatistics();
@@ -92,14 +84,14 @@ TEST(CsgChildBoxes, NoBoxWhereItMayMissHits) {
     // A difference keeps its subtracted surfaces inside its first child: an inverse first child's
     // inside is unbounded, and so are the kept surfaces.
     const SceneObject outside =
-        csg(CsgKind::Difference, {inverted(object(Sphere{{0, 0, 0}, 1})), object(Box{{2, 2, 2}, {3, 3, 3}})});
+        boxedCsg(CsgKind::Difference, {inverted(object(Sphere{{0, 0, 0}, 1})), object(Box{{2, 2, 2}, {3, 3, 3}})});
     EXPECT_FALSE(csgChildBox(outside).bounded);
     // A disc's inside is a half-space, so an intersection with one is not held by the boxes.
-    const SceneObject cut = csg(CsgKind::Intersection, {object(Disc{}), object(Box{{-5, -5, -5}, {5, 5, 5}})});
+    const SceneObject cut = boxedCsg(CsgKind::Intersection, {object(Disc{}), object(Box{{-5, -5, -5}, {5, 5, 5}})});
     EXPECT_FALSE(csgChildBox(cut).bounded);
     EXPECT_FALSE(csgChildBox(object(Plane{})).bounded);
     EXPECT_FALSE(csgChildBox(object(Torus{})).bounded);  // not among the shapes known to be held
-    const SceneObject held = csg(CsgKind::Difference, {object(Sphere{{0, 0, 0}, 1}), object(Box{{0, 0, 0}, {3, 3, 3}})});
+    const SceneObject held = boxedCsg(CsgKind::Difference, {object(Sphere{{0, 0, 0}, 1}), object(Box{{0, 0, 0}, {3, 3, 3}})});
     const CsgChildBox box = csgChildBox(held);
     ASSERT_TRUE(box.bounded);
     EXPECT_NEAR(box.maximum.x, 1.0, 1e-5);
@@ -110,12 +102,12 @@ TEST(CsgChildBoxes, SameHitsWithAndWithoutBoxes) {
     const Transform turned = Transform::rotation({30, 40, 10});
     Cylinder cx{{-2, 0, 0}, {2, 0, 0}, 0.4};
     std::vector<SceneObject> objects;
-    objects.push_back(csg(CsgKind::Difference,
-                          {csg(CsgKind::Intersection, {object(Box{{-1, -1, -1}, {1, 1, 1}}), object(Sphere{{0, 0, 0}, 1.35}),
+    objects.push_back(boxedCsg(CsgKind::Difference,
+                          {boxedCsg(CsgKind::Intersection, {object(Box{{-1, -1, -1}, {1, 1, 1}}), object(Sphere{{0, 0, 0}, 1.35}),
                                                        object(cx, turned)}),
-                           csg(CsgKind::Union, {object(Sphere{{0.9, 0.9, 0.9}, 0.3}), object(Cone{{0, -2, 0}, 0.5, {0, 2, 0}, 0.1})}),
+                           boxedCsg(CsgKind::Union, {object(Sphere{{0.9, 0.9, 0.9}, 0.3}), object(Cone{{0, -2, 0}, 0.5, {0, 2, 0}, 0.1})}),
                            inverted(object(Sphere{{0, 0, 0}, 1.3}))}));
-    objects.push_back(csg(CsgKind::Merge, {object(Sphere{{-0.5, 0, 0}, 0.8}), object(Box{{0, -0.5, -0.5}, {1.5, 0.5, 0.5}}, turned),
+    objects.push_back(boxedCsg(CsgKind::Merge, {object(Sphere{{-0.5, 0, 0}, 0.8}), object(Box{{0, -0.5, -0.5}, {1.5, 0.5, 0.5}}, turned),
                                            object(Plane{{0, 1, 0}, -0.9})}));
     int hits = 0;
     for (SceneObject& boxed : objects) {
