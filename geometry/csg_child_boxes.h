@@ -11,7 +11,6 @@
 #include "scene/scene.h"
 
 #include <cmath>
-#include <utility>
 
 namespace povtrace {
 
@@ -27,18 +26,7 @@ CsgChildBox csgChildBox(const SceneObject& child);
 inline double boxEntry(const CsgChildBox& box, const Ray& ray, double lo, double hi) {
     if (!box.bounded) return lo;
     double from = lo, to = hi;
-    for (int axis = 0; axis < 3; ++axis) {
-        const double o = ray.origin[axis], d = ray.direction[axis];
-        if (d == 0) {
-            if (o < box.minimum[axis] || o > box.maximum[axis]) return INFINITY;
-            continue;
-        }
-        double t1 = (box.minimum[axis] - o) / d, t2 = (box.maximum[axis] - o) / d;
-        if (t1 > t2) std::swap(t1, t2);
-        if (t1 > from) from = t1;
-        if (t2 < to) to = t2;
-    }
-    return from <= to ? from : INFINITY;
+    return clipToSlabs(box.minimum, box.maximum, ray, from, to) ? from : INFINITY;
 }
 
 }  // namespace povtrace

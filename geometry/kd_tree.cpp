@@ -441,19 +441,7 @@ KdTree::Walk::Walk(std::size_t items) {
 bool KdTree::clipToBounds(const Ray& ray, double maxDistance, double& tMin, double& tMax) const {
     tMin = 0.0;
     tMax = maxDistance;
-    for (int axis = 0; axis < 3; ++axis) {
-        const double o = ray.origin[axis], d = ray.direction[axis];
-        if (d == 0.0) {
-            if (o < bounds_.minimum[axis] || o > bounds_.maximum[axis]) return false;
-            continue;
-        }
-        double t1 = (bounds_.minimum[axis] - o) / d, t2 = (bounds_.maximum[axis] - o) / d;
-        if (t1 > t2) std::swap(t1, t2);
-        tMin = std::max(tMin, t1);
-        tMax = std::min(tMax, t2);
-        if (tMin > tMax) return false;
-    }
-    return true;
+    return clipToSlabs(bounds_.minimum, bounds_.maximum, ray, tMin, tMax);
 }
 
 }  // namespace povtrace
